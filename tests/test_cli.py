@@ -3,7 +3,6 @@ subcommands, --help in the documents' terms, and errors (one line, exit status 2
 
 import json
 import pathlib
-import subprocess
 import sys
 import time
 
@@ -12,6 +11,7 @@ import pytest
 
 from rotor_ss.app import cli
 
+from . import background
 from .data.thesis_tables import SECTION_3_3
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -96,12 +96,21 @@ def test_json_stays_strict_json_without_a_result(capsys):
                       allow_nan=False) == '{"a": null, "b": [1.0, null], "c": [[0.0, 1.0]]}'
 
 
-def test_console_script_runs(tmp_path):
+CONSOLE_SCRIPT = pathlib.Path(sys.executable).with_name("rotor-ss")
+CONSOLE_JOB = background.Job((str(CONSOLE_SCRIPT), "flutter", "--json"), timeout=120)
+
+
+def background_jobs(items):
+    """The console script's run, beside the other tests (tests/background.py)."""
+    wanted = CONSOLE_SCRIPT.exists() and any(item.originalname == "test_console_script_runs" for item in items)
+    return {"rotor-ss flutter --json": CONSOLE_JOB} if wanted else {}
+
+
+def test_console_script_runs():
     """The installed entry point (what README and CI call)."""
-    exe = pathlib.Path(sys.executable).with_name("rotor-ss")
-    if not exe.exists():
+    if not CONSOLE_SCRIPT.exists():
         pytest.skip(f"console script not installed next to {sys.executable}")
-    res = subprocess.run([str(exe), "flutter", "--json"], capture_output=True, text=True, cwd=tmp_path, timeout=120)
+    res = background.result("rotor-ss flutter --json", CONSOLE_JOB).process
     assert res.returncode == 0, res.stderr
     d = json.loads(res.stdout)
     assert d["nodal_diameter"] == 1 and d["direction"] == "forward"

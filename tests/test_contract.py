@@ -1,12 +1,15 @@
 """The small API contract of shared/DESIGN.md, called exactly as it is written there."""
 
 import pathlib
+import sys
 
 import control
 import numpy as np
 import pytest
 
 import rotor_ss as rs
+
+from . import background
 
 N9 = 2 * np.pi * np.arange(9) / 9
 
@@ -104,36 +107,33 @@ BENCHMARK_RESULTS = {"aero.py": ("seconds_per_point", "max_error"),
 BENCHMARK_LIMITS = {"max_rel_diff": 1e-9, "max_abs_diff": 1e-9, "lsq3_max_error": 1e-3}
 BENCHMARKS = pathlib.Path(__file__).resolve().parents[1] / "benchmarks"
 SCRIPTS = sorted(p.name for p in BENCHMARKS.glob("[!_]*.py"))
+QUICK = [name for name in SCRIPTS if "--quick" in (BENCHMARKS / name).read_text()]      # with a quick mode
 
 
-@pytest.fixture(scope="module")
-def benchmark_runs():
-    """Every benchmark with a --quick mode started at once (they run side by side)."""
-    import os
-    import subprocess
-    import sys
-    env = dict(os.environ, ROTOR_SS_PROGRESS="0", OPENBLAS_NUM_THREADS="1")
-    runs = {name: subprocess.Popen([sys.executable, name, "--quick"], cwd=BENCHMARKS, env=env,
-                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-            for name in SCRIPTS if "--quick" in (BENCHMARKS / name).read_text()}
-    yield runs
-    for proc in runs.values():
-        if proc.poll() is None:
-            proc.kill()
+def _benchmark_job(name):
+    return background.Job((sys.executable, name, "--quick"), cwd=BENCHMARKS,
+                          env={"ROTOR_SS_PROGRESS": "0", "OPENBLAS_NUM_THREADS": "1"})
+
+
+def background_jobs(items):
+    """The selected benchmarks' quick runs, beside the other tests (tests/background.py)."""
+    names = {item.callspec.params["name"] for item in items
+             if item.originalname == "test_benchmarks_run_and_print_their_result_line"}
+    return {f"benchmark {name}": _benchmark_job(name) for name in QUICK if name in names}
 
 
 @pytest.mark.parametrize("name", SCRIPTS)
-def test_benchmarks_run_and_print_their_result_line(benchmark_runs, name):
+def test_benchmarks_run_and_print_their_result_line(name):
     """Every benchmark script runs (its --quick mode: seconds) and ends with one line RESULT name=value ...
     holding the names shared/DESIGN.md promises; the agreement figures it reports hold (batched against
     one-at-a-time results to 1e-9; the 3-lag fit's error below 1e-3 and 3 times below the three-point
     fit's). Timings of the quick mode mean little and are not judged. A script without a quick mode is
     skipped, saying so (benchmarks/aero.py and gust.py belong to other owners)."""
-    assert {"fits.py", "mistuning.py", "tuned.py"} <= set(benchmark_runs)
-    if name not in benchmark_runs:
+    assert {"fits.py", "mistuning.py", "tuned.py"} <= set(QUICK)
+    if name not in QUICK:
         pytest.skip(f"benchmarks/{name} has no --quick mode yet")
-    proc = benchmark_runs[name]
-    out, err = proc.communicate(timeout=300)
+    proc = background.result(f"benchmark {name}", _benchmark_job(name)).process
+    out, err = proc.stdout, proc.stderr
     assert proc.returncode == 0, (name, err[-2000:])
     last = out.strip().splitlines()[-1]
     assert last.startswith("RESULT "), (name, last)

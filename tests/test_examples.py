@@ -2,14 +2,13 @@
 the Agg backend and a temporary output directory, and write their figures; they explain the physics in
 markdown cells with equation references and pose exercises."""
 
-import os
 import pathlib
 import re
-import subprocess
 import sys
-import time
 
 import pytest
+
+from . import background
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 LABS = sorted((ROOT / "examples").glob("lab_*.py"))
@@ -54,13 +53,22 @@ EXPECTED = {
 }
 
 
+def _lab_job(lab):
+    """The lab as a script in a fresh interpreter, in a folder of its own, Agg backend."""
+    return background.Job((sys.executable, str(lab)), timeout=180,
+                          env={"MPLBACKEND": "Agg", "ROTOR_SS_OUTPUT": "{folder}/figures", "ROTOR_SS_PROGRESS": "0"})
+
+
+def background_jobs(items):
+    """The selected labs, run beside the other tests (tests/background.py)."""
+    labs = {item.callspec.params["lab"] for item in items if item.originalname == "test_lab_runs"}
+    return {f"lab {lab.stem}": _lab_job(lab) for lab in LABS if lab in labs}
+
+
 @pytest.mark.parametrize("lab", LABS, ids=[p.stem for p in LABS])
-def test_lab_runs(lab, tmp_path):
-    env = dict(os.environ, MPLBACKEND="Agg", ROTOR_SS_OUTPUT=str(tmp_path / "figures"), ROTOR_SS_PROGRESS="0")
-    t0 = time.perf_counter()
-    res = subprocess.run([sys.executable, str(lab)], cwd=tmp_path, env=env, capture_output=True, text=True,
-                         timeout=180)
-    seconds = time.perf_counter() - t0
+def test_lab_runs(lab):
+    done = background.result(f"lab {lab.stem}", _lab_job(lab))
+    res, seconds, tmp_path = done.process, done.cpu_seconds, done.folder     # its own cost, not the machine's load
     print(res.stdout[-3000:])
     assert res.returncode == 0, res.stderr[-3000:]
     assert "Traceback" not in res.stderr
@@ -69,4 +77,4 @@ def test_lab_runs(lab, tmp_path):
     assert all(f.stat().st_size > 5000 for f in figures)
     for line in EXPECTED.get(lab.stem, []):
         assert line in res.stdout, line
-    assert seconds < 45, f"{lab.name} took {seconds:.1f} s"
+    assert seconds < 45, f"{lab.name} took {seconds:.1f} s of CPU ({done.seconds:.1f} s wall)"

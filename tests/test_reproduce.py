@@ -1,10 +1,10 @@
 """`rotor-ss reproduce`: the report holds every comparable printed number of thesis Tables 1-11 and report 001
 Tables 2 and 4 with the document's value and the deviation, says which tables are lost (and gives the
 toolkit's values), and every listed figure exists. Run once per session, with --quick (the figures' curves on
-coarser grids; every compared number is the full report's)."""
+coarser grids; every compared number is the full report's), in a fresh interpreter beside the other tests."""
 
 import json
-import time
+import sys
 
 import numpy as np
 import pytest
@@ -13,24 +13,31 @@ from rotor_ss.app import cli
 from rotor_ss.data import thesis_tables as tt
 from rotor_ss.app.reproduce import FIGURES
 
+from . import background
+
+
+def _report_job():
+    """`rotor-ss reproduce --json --quick` in a fresh interpreter (coarser figure curves, the same numbers)."""
+    code = "import sys; from rotor_ss.app import cli; sys.exit(cli.main(sys.argv[1:]))"
+    return background.Job((sys.executable, "-c", code, "reproduce", "--out", "{folder}/report", "--json", "--quick"),
+                          env={"MPLBACKEND": "Agg", "ROTOR_SS_PROGRESS": "0"}, timeout=600)
+
+
+def background_jobs(items):
+    """The report, made beside the other tests (tests/background.py) when a selected test reads it."""
+    return {"reproduce": _report_job()} if any("report" in item.fixturenames for item in items) else {}
+
 
 @pytest.fixture(scope="session")
-def report(tmp_path_factory):
-    base = tmp_path_factory.mktemp("reproduce")
-    out = base / "report"
-    import io
-    from contextlib import redirect_stdout
-    buf = io.StringIO()
-    t0 = time.perf_counter()
-    with redirect_stdout(buf):
-        status = cli.main(["reproduce", "--out", str(out), "--json", "--quick"])      # coarser figure curves
-    seconds = time.perf_counter() - t0
-    assert status == 0
-    summary = json.loads(buf.getvalue())
+def report():
+    done = background.result("reproduce", _report_job())
+    assert done.process.returncode == 0, done.process.stderr[-3000:]
+    summary = json.loads(done.process.stdout)
+    out = done.folder / "report"
     data = json.loads((out / "comparisons.json").read_text())
     text = (out / "REPORT.md").read_text()
-    return {"dir": out, "base": base, "summary": summary, "comparisons": data["comparisons"], "text": text,
-            "seconds": seconds, "figures": data["figures"]}
+    return {"dir": out, "base": done.folder, "summary": summary, "comparisons": data["comparisons"], "text": text,
+            "seconds": done.cpu_seconds, "wall_seconds": done.seconds, "figures": data["figures"]}
 
 
 def _by_source(report, source):
@@ -54,7 +61,8 @@ def _assert_all_compared(report, source, expected):
 
 
 def test_runtime_and_nothing_left_behind(report):
-    print(f"reproduce: {report['seconds']:.1f} s, {len(report['comparisons'])} numbers compared")
+    print(f"reproduce: {report['seconds']:.1f} s of CPU ({report['wall_seconds']:.1f} s wall), "
+          f"{len(report['comparisons'])} numbers compared")          # its own cost, not the machine's load
     assert report["seconds"] < 120
     assert sorted(p.name for p in report["base"].iterdir()) == ["report"]          # no temporary directory
 
