@@ -857,3 +857,157 @@ def impulse_plot(response, envelope=True, title=None, ax=None):
         axes[1, 0].legend(fontsize=7, ncol=3)
         axes[1, 0].grid(True, alpha=0.3)
     return _control_plot(fig, axes)
+
+
+# ------------------------------------------------------------------ design at scale (issue 15)
+# flutter_map_plot: a FlutterMap's contour chart; pareto_plot: an intentional-mistuning search
+__all__ += ["flutter_map_plot", "pareto_plot"]
+
+_MAP_LABELS = {
+    "gap_chord": "gap-to-chord ratio s/c", "stagger_deg": "stagger angle xi, deg", "mach": "Mach number M",
+    "elastic_axis": "elastic axis eta (fraction of chord aft of the LE)", "inertia_ratio": "inertia ratio nu",
+    "frequency_ratio": "frequency ratio gamma", "damping_ratio": "structural damping ratio zeta",
+    "u_bar": "flutter reduced velocity u_bar = U / (omega_0 b)", "k": "flutter reduced frequency k",
+    "frequency": "flutter frequency gamma = omega / omega_0", "nodal_diameter": "flutter nodal diameter",
+    "aerodynamic_damping": "least-stable aerodynamic damping zeta_A at u_bar_design",
+    "fit_error": "max error of the transient fit",
+}
+
+
+def flutter_map_plot(fmap, field="u_bar", ax=None, title=None, select=None, annotate=True):
+    """Contour chart of a flutter map with its flutter boundary (:func:`rotor_ss.flutter_map`).
+
+    Two axes of the map span the chart (the first on x); a map with more axes is cut by
+    ``select``. Filled contours of ``field``; the flutter boundary drawn over them is the contour
+    u_bar = u_bar_design of the flutter speed when the map has a design speed (the row flutters
+    below the design speed on the side of smaller u_bar), and always the edge of the region where
+    no flutter lies in the searched range (hatched). With ``annotate`` each grid point carries the
+    nodal diameter and direction (F forward, B backward, S standing) of its flutter mode. A map
+    with one axis is drawn as curves.
+
+    Parameters
+    ----------
+    fmap : FlutterMap
+    field : str
+        "u_bar", "k", "frequency", "nodal_diameter", "aerodynamic_damping" or "fit_error".
+    select : dict, optional
+        {axis name: value} for the axes beyond two.
+    annotate : bool
+
+    Returns
+    -------
+    control.ControlPlot
+    """
+    allowed = ("u_bar", "k", "frequency", "nodal_diameter", "aerodynamic_damping", "fit_error")
+    if field not in allowed:
+        raise ValueError(f"field must be one of {', '.join(map(repr, allowed))}; got {field!r}")
+    select = dict(select or {})
+    names = list(fmap.names)
+    index = []
+    for name in names:
+        if name in select:
+            index.append(int(np.argmin(np.abs(fmap.coordinates[name] - select.pop(name)))))
+        else:
+            index.append(slice(None))
+    if select:
+        raise ValueError(f"select: {', '.join(select)} is not an axis of the map ({', '.join(names)})")
+    free = [n for n, i in zip(names, index) if isinstance(i, slice)]
+    if len(free) > 2:
+        raise ValueError(f"the map has {len(free)} free axes ({', '.join(free)}); give select={{name: value}} for all "
+                         "but two")
+    idx = tuple(index)
+    data = np.asarray(getattr(fmap, field), dtype=float)[idx]
+    found = np.asarray(fmap.found)[idx]
+    nd = np.asarray(fmap.nodal_diameter)[idx]
+    direction = np.asarray(fmap.direction)[idx]
+    fig, axes = _axes(ax, 1, 1, figsize=(7.5, 5.5))
+    a = axes[0, 0]
+    cut = ", ".join(f"{n} = {fmap.coordinates[n][i]:g}" for n, i in zip(names, index) if not isinstance(i, slice))
+    legend = None
+    if len(free) == 1:
+        x = fmap.coordinates[free[0]]
+        a.plot(x, data, "o-", label=_MAP_LABELS.get(field, field))
+        if field == "u_bar" and fmap.u_bar_design is not None:
+            a.axhline(fmap.u_bar_design, color="k", lw=1.5, ls="--", label=f"design u_bar = {fmap.u_bar_design:g}")
+        if annotate:
+            for xi, yi, n_, d_ in zip(x, data, nd, direction):
+                if n_ >= 0 and np.isfinite(yi):
+                    a.annotate(f"{n_}{d_[:1].upper()}", (xi, yi), textcoords="offset points", xytext=(3, 4),
+                               fontsize=7)
+        a.set_xlabel(_MAP_LABELS.get(free[0], free[0]))
+        a.set_ylabel(_MAP_LABELS.get(field, field))
+        a.grid(True, alpha=0.3)
+        legend = a.legend(fontsize=8)
+    else:
+        x, y = fmap.coordinates[free[0]], fmap.coordinates[free[1]]
+        Z = data.T                                   # rows: y (second axis), columns: x (first axis)
+        X, Y = np.meshgrid(x, y)
+        masked = np.ma.masked_invalid(Z)
+        if masked.count() >= 1 and x.size > 1 and y.size > 1:
+            cs = a.contourf(X, Y, masked, levels=12, cmap="viridis")
+            fig.colorbar(cs, ax=a, label=_MAP_LABELS.get(field, field))
+        else:
+            cs = a.pcolormesh(X, Y, masked, cmap="viridis", shading="nearest")
+            fig.colorbar(cs, ax=a, label=_MAP_LABELS.get(field, field))
+        none = (~found).T.astype(float)
+        if none.any() and x.size > 1 and y.size > 1:
+            a.contourf(X, Y, none, levels=[0.5, 1.5], colors="none", hatches=["//"])
+            a.contour(X, Y, none, levels=[0.5], colors="0.3", linewidths=1.0)
+        if fmap.u_bar_design is not None and x.size > 1 and y.size > 1:
+            u = np.ma.masked_invalid(np.asarray(fmap.u_bar, dtype=float)[idx].T)
+            if u.count() and u.min() < fmap.u_bar_design < u.max():
+                a.contour(X, Y, u, levels=[fmap.u_bar_design], colors="k", linewidths=2.0)
+        if annotate and x.size * y.size <= 900:
+            for i, xi in enumerate(x):
+                for j, yj in enumerate(y):
+                    if nd[i, j] >= 0:
+                        a.text(xi, yj, f"{nd[i, j]}{direction[i, j][:1].upper()}", fontsize=6, ha="center",
+                               va="center", color="w")
+        a.set_xlabel(_MAP_LABELS.get(free[0], free[0]))
+        a.set_ylabel(_MAP_LABELS.get(free[1], free[1]))
+    boundary = ("; black line: flutter boundary u_bar = " f"{fmap.u_bar_design:g}" if fmap.u_bar_design is not None
+                and len(free) == 2 else "")
+    hatch = "; hatched: no flutter in the range" if len(free) == 2 and not np.all(found) else ""
+    a.set_title(title or f"flutter map ({fmap.route}, N = {fmap.n_blades}{', ' + cut if cut else ''})"
+                + boundary + hatch, fontsize=9)
+    return _control_plot(fig, axes, legend=legend)
+
+
+def pareto_plot(search, ax=None, title=None):
+    """Flutter margin against forced-response amplification of intentional mistuning patterns.
+
+    Every pattern :func:`rotor_ss.intentional_mistuning` evaluated, coloured by family; the Pareto
+    front (no other pattern has both a larger margin and a smaller amplification) joined; the
+    amplification cap and Whitehead's bound as vertical lines; the best pattern within the cap
+    starred.
+
+    Parameters
+    ----------
+    search : IntentionalMistuning
+
+    Returns
+    -------
+    control.ControlPlot
+    """
+    fig, axes = _axes(ax, 1, 1, figsize=(7, 5))
+    a = axes[0, 0]
+    amp, margin = np.asarray(search.amplification), 100 * np.asarray(search.margin)
+    families = np.asarray(search.family)
+    for i, fam in enumerate(dict.fromkeys(families.tolist())):
+        sel = families == fam
+        a.plot(amp[sel], margin[sel], "o", ms=4, alpha=0.7, color=f"C{i % 10}", label=fam)
+    front = np.asarray(search.pareto)
+    order = np.argsort(amp[front])
+    a.plot(amp[front][order], margin[front][order], "k-", lw=1.2, label="Pareto front")
+    if search.amplification_cap is not None and np.isfinite(search.amplification_cap):
+        a.axvline(search.amplification_cap, color="r", ls="--", lw=1, label=f"cap {search.amplification_cap:g}")
+    a.axvline(search.whitehead_bound, color="0.4", ls=":", lw=1, label=f"Whitehead (1 + sqrt N)/2")
+    if search.best is not None:
+        a.plot(amp[search.best], margin[search.best], "*", ms=14, color="gold", mec="k", label="best within cap")
+    a.set_xlabel("forced-response amplification (largest blade peak / tuned peak, worst engine order)")
+    a.set_ylabel("flutter margin u_bar / u_bar_tuned - 1, %")
+    a.set_title(title or f"intentional mistuning, strength {100 * search.strength:g} % (N = {search.n_blades})",
+                fontsize=9)
+    a.grid(True, alpha=0.3)
+    leg = a.legend(fontsize=7)
+    return _control_plot(fig, axes, legend=leg)

@@ -1,0 +1,691 @@
+"""Flutter maps: the flutter point of a blade row over a grid of design parameters (issue 15).
+
+(The module is ``rotor_ss.maps``, so that ``rs.flutter_map`` stays the function.)
+
+A designer asks where in the space of gap-to-chord ratio, stagger, Mach number, elastic axis,
+inertia ratio and frequency ratio the row is free of flutter. :func:`flutter_map` answers on a
+grid of any of them, for any aerodynamic model (a factory of the geometry), tuned or with a given
+mistuning pattern, by the StateSpace route (transient fit and pole analysis,
+:func:`~rotor_ss.find_flutter`) or the exact frequency-domain route (the singular harmonic blade
+equations, :func:`~rotor_ss.frequency_domain_flutter`).
+
+Cost. The aerodynamics dominate: one geometry's cascade solution takes seconds, one flutter point
+a few hundredths of that. So the grid is split into geometries (the aerodynamic parameters
+``gap_chord``, ``stagger_deg``, ``mach``) and, for each geometry, everything else:
+
+* the coefficients of a geometry are computed once, about the leading edge, and moved exactly to
+  every elastic axis of the grid (thesis, formulas after (2-33); ``rotor_ss.transfer_axis``): an
+  axis grid costs no further cascade solution, and the fits at each axis are the fits
+  ``fit_transient(aero, beta, axis=eta)`` would make, number for number;
+* the structural parameters (inertia ratio, frequency ratio, damping) reuse the geometry's fit;
+* independent geometries run in chunks on an executor: ``concurrent.futures`` locally, or
+  ``dask.distributed`` (a ``Client`` or its ``get_executor()``), with a progress bar. Every
+  number depends only on its own geometry, so the map is the same whatever executor, chunk
+  size or worker count ran it.
+
+The least-stable aerodynamic damping at a design speed (when ``u_bar_design`` is given) is the
+smallest zeta_A = -Im A_D / (nu k^2) (thesis (B8); report 001 (57)) over the traveling waves
+beta_r = 2 pi r / N of the tuned rotor at k = gamma / u_bar_design, from the same aerodynamics the
+route uses (the fit, or the exact coefficients): its zero contour and the contour
+u_bar = u_bar_design of the flutter speed are the same flutter boundary seen two ways.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import dataclasses
+import inspect
+import io
+import json
+import math
+import types
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._chunks import run_chunks
+from ._validate import aero_model, check_rotor, integer, positive_scalar, real_array
+from ._warnings import RotorSSWarning
+from .aero.notation import transfer_axis
+from .flutter import aerodynamic_damping, find_flutter, frequency_domain_flutter
+from .multiblade import interblade_phase_angles, traveling_wave_angles
+from .rotor import Rotor
+from .transient import fit_transient
+
+__all__ = ["FlutterMap", "flutter_map", "MAP_PARAMETERS", "FlutterMapWarning"]
+
+
+class FlutterMapWarning(RotorSSWarning):
+    """Warnings raised at some points of a flutter map, gathered into one message per kind."""
+
+
+# name -> (group, lower bound, strict lower, upper bound, strict upper, meaning)
+MAP_PARAMETERS = {
+    "gap_chord": ("aero", 0.0, True, None, False, "gap-to-chord ratio s/c, > 0"),
+    "stagger_deg": ("aero", -90.0, True, 90.0, True, "stagger angle in degrees, strictly between -90 and 90"),
+    "mach": ("aero", 0.0, False, 1.0, True, "Mach number, 0 <= M < 1 (0: incompressible)"),
+    "elastic_axis": ("axis", None, False, None, False, "elastic axis eta, fraction of chord aft of the "
+                                                       "leading edge (0.5 = midchord)"),
+    "inertia_ratio": ("structure", 0.0, True, None, False, "inertia ratio nu = I_alpha / (pi rho b^4), > 0"),
+    "frequency_ratio": ("structure", 0.0, True, None, False, "frequency ratio gamma = omega_alpha / omega_0, > 0"),
+    "damping_ratio": ("structure", 0.0, False, None, False, "structural damping ratio zeta, >= 0"),
+}
+_AERO = tuple(n for n, v in MAP_PARAMETERS.items() if v[0] == "aero")
+_ROUTES = ("state-space", "exact")
+_KINDS = np.array(["stable", "flutter", "divergence", "unstable"])
+_DIRECTIONS = np.array(["", "forward", "backward", "standing"])
+
+#: default refusal limits (``flutter_map(max_geometries=..., max_points=...)`` raises them)
+MAX_GEOMETRIES = 20_000
+MAX_POINTS = 2_000_000
+_SECONDS_PER_GEOMETRY = 2.0       # a cascade solution and fit of N = 9 on one core (benchmarks/map.py)
+
+
+# ---------------------------------------------------------------------- grid
+def _grid_values(name, value):
+    """One grid entry: a scalar (fixed) or a non-empty, strictly increasing 1-d axis, within bounds."""
+    if name not in MAP_PARAMETERS:
+        raise ValueError(f"flutter_map: unknown grid parameter {name!r}; allowed: {', '.join(MAP_PARAMETERS)}")
+    group, lo, lo_strict, hi, hi_strict, meaning = MAP_PARAMETERS[name]
+    arr = np.asarray(value) if not isinstance(value, (str, bytes)) else None
+    if arr is None or isinstance(value, (bool, np.bool_)) or (arr.dtype == bool):
+        raise TypeError(f"grid[{name!r}] must be a number or a 1-d array of numbers ({meaning}); got {value!r}")
+    arr = real_array(f"grid[{name!r}]", value, ndim=(0, 1), allowed=meaning)
+    if arr.ndim == 1 and arr.size == 0:
+        raise ValueError(f"grid[{name!r}] is empty: give at least one value ({meaning})")
+    bad = np.zeros(arr.shape, dtype=bool)
+    if lo is not None:
+        bad |= arr <= lo if lo_strict else arr < lo
+    if hi is not None:
+        bad |= arr >= hi if hi_strict else arr > hi
+    if np.any(bad):
+        raise ValueError(f"grid[{name!r}] must hold values of the {meaning}; got {np.atleast_1d(arr)[np.atleast_1d(bad)]}")
+    if arr.ndim == 1 and arr.size > 1 and np.any(np.diff(arr) <= 0):
+        raise ValueError(f"grid[{name!r}] must be strictly increasing (no repeated or reversed values); got "
+                         f"{np.array2string(arr, precision=6, threshold=12)}")
+    return arr
+
+
+def _parse_grid(grid):
+    if not isinstance(grid, dict):
+        raise TypeError(f"grid must be a dict of parameter name -> value or 1-d array (allowed names: "
+                        f"{', '.join(MAP_PARAMETERS)}); got {type(grid).__name__}")
+    axes, fixed = {}, {}
+    for name, value in grid.items():
+        if not isinstance(name, str):
+            raise TypeError(f"grid keys must be parameter names (str); got {name!r}")
+        arr = _grid_values(name, value)
+        if arr.ndim == 1:
+            axes[name] = arr
+        else:
+            fixed[name] = float(arr)
+    if not axes:
+        raise ValueError("grid holds no axis: give at least one parameter as a 1-d array of values "
+                         f"(allowed names: {', '.join(MAP_PARAMETERS)})")
+    return axes, fixed
+
+
+# ---------------------------------------------------------------------- aerodynamics
+def default_aero(gap_chord, stagger_deg, mach=0.0):
+    """The default aerodynamic factory: Whitehead's cascade at mach = 0, the subsonic cascade above.
+
+    Parameters
+    ----------
+    gap_chord, stagger_deg : float
+    mach : float
+        0 (incompressible, :class:`~rotor_ss.WhiteheadCascade`) or 0 < M < 1
+        (``rotor_ss.SubsonicCascade`` where this version has it).
+    """
+    from . import aero
+    if mach == 0.0:
+        return aero.WhiteheadCascade(gap_chord=gap_chord, stagger_deg=stagger_deg)
+    subsonic = getattr(aero, "SubsonicCascade", None)
+    if subsonic is None:
+        raise ValueError(f"mach = {mach:g} needs a compressible cascade (rotor_ss.SubsonicCascade), which this "
+                         "version does not have; use mach = 0 or pass aero= a factory that accepts mach")
+    return subsonic(gap_chord=gap_chord, stagger_deg=stagger_deg, mach=mach)
+
+
+class _SharedCoefficients:
+    """One geometry's coefficients computed once about the leading edge and moved to any axis.
+
+    ``coefficients(k, beta, axis)`` looks its (k, beta) arrays up, solving the model about the
+    leading edge only the first time, and returns ``transfer_axis(A_LE, axis, 0)`` (thesis,
+    formulas after (2-33)): exactly what the cascade itself returns for that axis (it solves about
+    the leading edge and transfers the same way), so the fits it feeds are those of the model.
+    """
+
+    def __init__(self, model):
+        self.model = model
+        self._cache = {}
+
+    def coefficients(self, k, beta=0.0, axis=0.0):
+        k_arr, b_arr = np.asarray(k, dtype=float), np.asarray(beta, dtype=float)
+        key = (k_arr.shape, k_arr.tobytes(), b_arr.shape, b_arr.tobytes())
+        A = self._cache.get(key)
+        if A is None:
+            A = np.asarray(self.model.coefficients(k_arr, b_arr, axis=0.0))
+            if len(self._cache) < 64:
+                self._cache[key] = A
+        return transfer_axis(A, float(axis), 0.0)
+
+    def __repr__(self):
+        return repr(self.model)
+
+
+def _describe(factory):
+    if isinstance(factory, _Constant):
+        return repr(factory.model)
+    return getattr(factory, "__qualname__", None) or getattr(factory, "__name__", None) or repr(factory)
+
+
+def _make_aero(factory, kwargs):
+    """Call the factory for one geometry; its failures name the geometry."""
+    where = ", ".join(f"{k}={v:g}" for k, v in kwargs.items()) or "no geometry parameters"
+    try:
+        model = factory(**kwargs)
+    except Exception as exc:
+        raise ValueError(f"flutter_map: the aero factory {_describe(factory)} failed at {where}: "
+                         f"{type(exc).__name__}: {exc}") from exc
+    if not callable(getattr(model, "coefficients", None)):
+        raise TypeError(f"flutter_map: the aero factory {_describe(factory)} returned {model!r} at {where}, which "
+                        "has no coefficients(k, beta, axis) method")
+    return model
+
+
+# ---------------------------------------------------------------------- structure
+def _structure_variant(rotor, values):
+    """The reference rotor with inertia ratio, frequency ratio or damping set to grid values.
+
+    A mistuned reference keeps its pattern: nu_j and gamma_j are scaled so that their means are
+    the grid values; the damping ratio is set on every blade.
+    """
+    changes = {}
+    if "inertia_ratio" in values:
+        nu = rotor.inertia_ratio
+        changes["inertia_ratio"] = values["inertia_ratio"] * nu / nu.mean()
+        if rotor.mass_ratio is not None:          # keep r_alpha: nu = mu r_alpha^2
+            changes["mass_ratio"] = rotor.mass_ratio * values["inertia_ratio"] / nu.mean()
+    if "frequency_ratio" in values:
+        g = rotor.frequency_ratio
+        changes["frequency_ratio"] = values["frequency_ratio"] * g / g.mean()
+    if "damping_ratio" in values:
+        changes["damping_ratio"] = np.full(rotor.n_blades, values["damping_ratio"])
+    return dataclasses.replace(rotor, **changes) if changes else rotor
+
+
+_EXACT_TAKES_AXIS = "axis" in inspect.signature(frequency_domain_flutter).parameters
+_FIND_TAKES_AXIS = "axis" in inspect.signature(find_flutter).parameters
+
+
+@dataclass(frozen=True)
+class _Spec:
+    """Everything a worker needs besides its geometries (pickled once per chunk)."""
+
+    factory: object
+    aero_names: tuple
+    rest_names: tuple
+    rest_points: np.ndarray          # (n_rest, len(rest_names))
+    fixed: dict
+    rotor: Rotor
+    route: str
+    fit_options: dict
+    u_bar_range: tuple
+    n_scan: int
+    xtol: float
+    k_range: tuple
+    n_k: int
+    u_bar_design: float | None
+
+
+def _least_stable_damping(source, rotor, eta, u_design):
+    """min_r zeta_A(gamma / u_design, beta_r) of the tuned rotor (thesis (B8)), torsion."""
+    n = rotor.n_blades
+    k = float(rotor.frequency_ratio.mean()) / u_design
+    nu = float(rotor.inertia_ratio.mean())
+    beta = traveling_wave_angles(n)
+    z = aerodynamic_damping(source, np.full(n, k), beta, dof="torsion", inertia_ratio=nu, axis=eta)
+    return float(np.min(z))
+
+
+def _geometry_chunk(items, spec):
+    """Flutter points of a chunk of geometries: for each, every point of the rest of the grid."""
+    n_geo, n_rest = len(items), spec.rest_points.shape[0]
+    out = {
+        "u_bar": np.full((n_geo, n_rest), np.nan), "k": np.full((n_geo, n_rest), np.nan),
+        "frequency": np.full((n_geo, n_rest), np.nan), "kind": np.zeros((n_geo, n_rest), dtype=int),
+        "nodal_diameter": np.full((n_geo, n_rest), -1), "direction": np.zeros((n_geo, n_rest), dtype=int),
+        "interblade_phase": np.full((n_geo, n_rest), np.nan),
+        "aerodynamic_damping": np.full((n_geo, n_rest), np.nan), "fit_error": np.full((n_geo, n_rest), np.nan),
+        "outside_fit": np.zeros((n_geo, n_rest), dtype=bool),
+        "unstable_at_start": np.zeros((n_geo, n_rest), dtype=bool),
+        "warnings": np.empty(n_geo, dtype=object),
+    }
+    rest = [dict(zip(spec.rest_names, row)) for row in spec.rest_points]
+    for i, geometry in enumerate(items):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            _one_geometry(geometry, spec, rest, out, i)
+        out["warnings"][i] = tuple(sorted({f"{w.category.__name__}: {w.message}" for w in caught}))
+    return out
+
+
+def _one_geometry(geometry, spec, rest, out, i):
+    kwargs = {name: float(geometry[name]) for name in spec.aero_names}
+    kwargs.update({name: spec.fixed[name] for name in _AERO if name in spec.fixed})
+    shared = _SharedCoefficients(_make_aero(spec.factory, kwargs))
+    beta = interblade_phase_angles(spec.rotor.n_blades)
+    fits = {}
+    for j, values in enumerate(rest):
+        eta = values.get("elastic_axis", spec.fixed.get("elastic_axis"))
+        rotor = _structure_variant(spec.rotor, {**spec.fixed, **values})
+        if spec.route == "state-space":
+            if eta not in fits:
+                fits[eta] = fit_transient(shared, beta, axis=eta, **spec.fit_options)
+            fit = fits[eta]
+            res = find_flutter(rotor, fit, spec.u_bar_range, n_scan=spec.n_scan, xtol=spec.xtol, warn=False)
+            out["fit_error"][i, j] = np.nan if fit.max_error is None else fit.max_error
+            lo, hi = fit.k_range
+            out["outside_fit"][i, j] = bool(res.found and not (lo - 1e-9 <= res.k <= hi * (1 + 1e-9) + 1e-9))
+            source = fit
+        else:
+            extra = {"axis": eta} if _EXACT_TAKES_AXIS else {}
+            target = rotor if _EXACT_TAKES_AXIS else dataclasses.replace(rotor, elastic_axis=eta)
+            res = frequency_domain_flutter(target, shared, u_bar_range=spec.u_bar_range, k_range=spec.k_range,
+                                           n_k=spec.n_k, xtol=min(spec.xtol, 1e-12), **extra)
+            source = shared
+        out["kind"][i, j] = int(np.flatnonzero(_KINDS == res.kind)[0])
+        out["unstable_at_start"][i, j] = bool(getattr(res, "unstable_at_start", res.kind == "unstable"))
+        if res.found:
+            out["u_bar"][i, j], out["k"][i, j], out["frequency"][i, j] = res.u_bar, res.k, res.frequency
+            if res.nodal_diameter is not None:
+                out["nodal_diameter"][i, j] = res.nodal_diameter
+                out["direction"][i, j] = int(np.flatnonzero(_DIRECTIONS == res.direction)[0])
+                out["interblade_phase"][i, j] = res.interblade_phase
+        if spec.u_bar_design is not None:
+            out["aerodynamic_damping"][i, j] = _least_stable_damping(source, rotor, eta, spec.u_bar_design)
+
+
+# ---------------------------------------------------------------------- result
+def _frozen(arr):
+    arr = np.array(arr, copy=True)
+    arr.setflags(write=False)
+    return arr
+
+
+_FIELDS = ("kind", "u_bar", "k", "frequency", "nodal_diameter", "direction", "interblade_phase",
+           "aerodynamic_damping", "fit_error", "outside_fit", "unstable_at_start")
+
+
+@dataclass(frozen=True, eq=False)
+class FlutterMap:
+    """Flutter points over a grid of design parameters (:func:`flutter_map`).
+
+    Every array has the grid's shape, one axis per entry of :attr:`names`, in that order
+    (``coordinates[name]`` holds its values).
+
+    Attributes
+    ----------
+    names : tuple of str
+        The grid's axes.
+    coordinates : mapping
+        name -> 1-d array of its values (read-only).
+    fixed : mapping
+        The parameters held fixed (name -> value).
+    kind : ndarray of str
+        "flutter", "divergence", "stable" (no onset in ``u_bar_range``) or "unstable"
+        (unstable at the lower end of the range and no onset in it).
+    u_bar, k, frequency : ndarray
+        Flutter reduced velocity U / (omega_0 b), reduced frequency gamma / u_bar (3-35) and
+        frequency gamma = omega / omega_0 (nan where none).
+    nodal_diameter : ndarray of int
+        min(r, N - r) of the flutter mode's dominant traveling wave (-1 where none).
+    direction : ndarray of str
+        "forward", "backward", "standing" ("" where none).
+    interblade_phase : ndarray
+        Dominant interblade phase angle in (-pi, pi] (radians; nan where none).
+    aerodynamic_damping : ndarray
+        Least-stable zeta_A at ``u_bar_design`` over the tuned traveling waves (thesis (B8));
+        nan without ``u_bar_design``.
+    fit_error : ndarray
+        Largest error of the transient fit used (StateSpace route; nan on the exact route).
+    outside_fit : ndarray of bool
+        The flutter k lies outside the fit's k range (the fit extrapolates there).
+    unstable_at_start : ndarray of bool
+        Some mode is unstable already at the lowest speed searched.
+    route : str
+        "state-space" or "exact".
+    u_bar_range : tuple
+    u_bar_design : float or None
+    n_blades : int
+    aero : str
+        The aerodynamic factory.
+    warnings : tuple of str
+        Warnings raised at some points, with how many geometries raised them.
+    """
+
+    names: tuple
+    coordinates: types.MappingProxyType
+    fixed: types.MappingProxyType
+    kind: np.ndarray
+    u_bar: np.ndarray
+    k: np.ndarray
+    frequency: np.ndarray
+    nodal_diameter: np.ndarray
+    direction: np.ndarray
+    interblade_phase: np.ndarray
+    aerodynamic_damping: np.ndarray
+    fit_error: np.ndarray
+    outside_fit: np.ndarray
+    unstable_at_start: np.ndarray
+    route: str
+    u_bar_range: tuple
+    u_bar_design: float | None
+    n_blades: int
+    aero: str
+    warnings: tuple = ()
+
+    @property
+    def shape(self):
+        """The grid's shape, one entry per axis of :attr:`names`."""
+        return self.u_bar.shape
+
+    @property
+    def found(self):
+        """True where the map found a flutter or divergence point."""
+        return (self.kind == "flutter") | (self.kind == "divergence")
+
+    @property
+    def margin(self):
+        """u_bar / u_bar_design - 1 (negative: the row flutters below the design speed); needs u_bar_design."""
+        if self.u_bar_design is None:
+            raise ValueError("margin needs the design speed: flutter_map(..., u_bar_design=...)")
+        return np.where(self.found, self.u_bar / self.u_bar_design - 1.0, np.inf)
+
+    def index(self, **coordinates):
+        """The grid index of the point with these coordinates (each must be a value of its axis)."""
+        idx = []
+        for name in self.names:
+            if name not in coordinates:
+                raise ValueError(f"index: give a value for every axis ({', '.join(self.names)}); {name!r} is missing")
+            values = self.coordinates[name]
+            hit = np.flatnonzero(np.isclose(values, coordinates[name], rtol=1e-12, atol=1e-12))
+            if hit.size != 1:
+                raise ValueError(f"index: {name} = {coordinates[name]!r} is not a value of the axis {values}")
+            idx.append(int(hit[0]))
+        unknown = set(coordinates) - set(self.names)
+        if unknown:
+            raise ValueError(f"index: {', '.join(sorted(unknown))} is not an axis of this map ({', '.join(self.names)})")
+        return tuple(idx)
+
+    def point(self, **coordinates):
+        """The fields of one grid point as a dict (coordinates included)."""
+        i = self.index(**coordinates)
+        return self._record(i)
+
+    def _record(self, i):
+        rec = {name: float(self.coordinates[name][j]) for name, j in zip(self.names, i)}
+        for name in _FIELDS:
+            v = getattr(self, name)[i]
+            if isinstance(v, (np.floating, float)):
+                rec[name] = None if np.isnan(v) else float(v)
+            elif isinstance(v, (np.bool_, bool)):
+                rec[name] = bool(v)
+            elif isinstance(v, (np.integer, int)):
+                rec[name] = int(v)
+            else:
+                rec[name] = str(v)
+        return rec
+
+    def records(self):
+        """One dict per grid point (C order), coordinates and fields."""
+        return [self._record(i) for i in np.ndindex(*self.shape)]
+
+    def to_dict(self):
+        """JSON-friendly: the grid (names, coordinates, fixed), the settings and every field as nested lists."""
+        def values(arr):
+            if arr.dtype.kind == "f":
+                return np.where(np.isnan(arr), None, arr).tolist()
+            return arr.tolist()
+        return {"names": list(self.names), "coordinates": {n: self.coordinates[n].tolist() for n in self.names},
+                "fixed": dict(self.fixed), "route": self.route, "u_bar_range": list(self.u_bar_range),
+                "u_bar_design": self.u_bar_design, "n_blades": self.n_blades, "aero": self.aero,
+                "warnings": list(self.warnings), **{name: values(getattr(self, name)) for name in _FIELDS}}
+
+    def to_json(self, path=None, indent=None):
+        """The map as JSON (:meth:`to_dict`); written to ``path`` when given. Returns the text."""
+        text = json.dumps(self.to_dict(), indent=indent)
+        if path is not None:
+            with open(path, "w", encoding="utf-8") as fh:
+                fh.write(text)
+        return text
+
+    def to_csv(self, path=None):
+        """One row per grid point: the coordinates, then the fields (empty where none). Returns the text."""
+        buf = io.StringIO()
+        columns = list(self.names) + list(_FIELDS)
+        buf.write(",".join(columns) + "\n")
+        for rec in self.records():
+            buf.write(",".join("" if rec[c] is None else (repr(rec[c]) if isinstance(rec[c], float) else str(rec[c]))
+                               for c in columns) + "\n")
+        text = buf.getvalue()
+        if path is not None:
+            with open(path, "w", encoding="utf-8", newline="") as fh:
+                fh.write(text)
+        return text
+
+    def to_dataframe(self):
+        """A ``pandas.DataFrame``, one row per grid point (pandas is optional: ImportError if absent)."""
+        try:
+            import pandas as pd
+        except ImportError:
+            raise ImportError("FlutterMap.to_dataframe needs pandas, which rotor_ss does not install; "
+                              "`pip install pandas`, or use to_csv() / to_json() / records()") from None
+        return pd.DataFrame.from_records(self.records(), columns=list(self.names) + list(_FIELDS))
+
+    def plot(self, field="u_bar", ax=None, title=None, **kwargs):
+        """Contour chart with the flutter boundary: :func:`rotor_ss.plot.flutter_map_plot`."""
+        from .plot import flutter_map_plot
+        return flutter_map_plot(self, field=field, ax=ax, title=title, **kwargs)
+
+    def __repr__(self):
+        grid = " x ".join(f"{n}[{self.coordinates[n].size}]" for n in self.names)
+        return (f"FlutterMap({grid}, route={self.route!r}, N={self.n_blades}, flutter at "
+                f"{int(self.found.sum())} of {self.u_bar.size} points)")
+
+
+# ---------------------------------------------------------------------- entry point
+def _u_range(u_bar_range, route):
+    infinite = route == "exact"
+    rng = real_array("u_bar_range", u_bar_range, minimum=0.0, ndim=1, finite=not infinite,
+                     allowed="(u_min, u_max), reduced velocities >= 0" + (" (u_max may be inf)" if infinite else ""))
+    if rng.size != 2 or not np.isfinite(rng[0]) or not rng[1] > rng[0]:
+        raise ValueError(f"u_bar_range must be (u_min, u_max) with u_max > u_min >= 0; got {u_bar_range!r}")
+    return float(rng[0]), float(rng[1])
+
+
+def _resolve_executor(executor):
+    if executor is None or isinstance(executor, cf.Executor):
+        return executor
+    if callable(getattr(executor, "get_executor", None)):          # a dask.distributed Client
+        return executor.get_executor()
+    return executor
+
+
+def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None, u_bar_range=(0.0, 10.0),
+                u_bar_design=None, n_scan=41, xtol=1e-10, k_range=(0.02, 2.0), n_k=120, executor=None,
+                chunk_size=None, progress=None, max_geometries=MAX_GEOMETRIES, max_points=MAX_POINTS):
+    """Flutter speed, frequency, nodal diameter and direction over a grid of design parameters.
+
+    Each grid point is the flutter point :func:`~rotor_ss.find_flutter` gives (StateSpace route:
+    the transient fit ``fit_transient(aero, beta_r, axis=eta, **fit_options)`` at the rotor's
+    angles beta_r = 2 pi r / N, r = 0..N/2, and the pole analysis (3-26)-(3-35)) or that
+    :func:`~rotor_ss.frequency_domain_flutter` gives (exact route: the singular harmonic blade
+    equations (B4) with the unfitted coefficients), for the rotor with that point's parameters.
+    Cost and determinism: see the module docstring.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The reference blade row (tuned, or mistuned: a given pattern of blade frequencies is kept
+        at every point, scaled to the grid's mean frequency ratio and inertia ratio).
+    grid : dict
+        Parameter name -> a 1-d array (an axis of the map, strictly increasing) or a scalar (held
+        fixed). Names (:data:`MAP_PARAMETERS`): ``gap_chord``, ``stagger_deg``, ``mach`` (passed
+        to the aero factory), ``elastic_axis`` (eta; required, here or on the rotor),
+        ``inertia_ratio``, ``frequency_ratio``, ``damping_ratio`` (replace the rotor's).
+    aero : callable or AeroModel, optional
+        Factory of the aerodynamic model, called once per geometry with the aero parameters of the
+        grid as keywords (``aero(gap_chord=..., stagger_deg=..., mach=...)``; only those the grid
+        gives). Default :func:`default_aero` (Whitehead's cascade, the subsonic cascade for
+        mach > 0). A model itself (anything with ``coefficients``) serves a grid without aero
+        parameters. Must be picklable to run on a process pool.
+    route : {"state-space", "exact"}
+    fit_options : dict, optional
+        Keywords of :func:`~rotor_ss.fit_transient` (StateSpace route), e.g.
+        ``{"method": "least-squares", "lags": 3}``; default its defaults.
+    u_bar_range : (float, float)
+        Speeds searched (the exact route allows u_max = inf).
+    u_bar_design : float, optional
+        Design (operating) reduced velocity: the map then holds the least-stable aerodynamic
+        damping there and :attr:`FlutterMap.margin`.
+    n_scan, xtol
+        :func:`~rotor_ss.find_flutter`'s scan points and tolerance on u_bar.
+    k_range, n_k
+        :func:`~rotor_ss.frequency_domain_flutter`'s k grid (exact route).
+    executor : concurrent.futures.Executor or dask.distributed.Client, optional
+        Runs the geometries in chunks (a process pool, or a dask client); default in this process.
+    chunk_size : int, optional
+        Geometries per chunk (default 1 with an executor, all at once without).
+    progress : None, bool or callable
+        Progress bar over the geometries (see :func:`~rotor_ss.forced_response_sweep`).
+    max_geometries, max_points : int
+        Refuse grids beyond these (the error gives the work estimate).
+
+    Returns
+    -------
+    FlutterMap
+
+    Examples
+    --------
+    >>> rotor = rs.Rotor(9, 86.2)
+    >>> m = rs.flutter_map(rotor, {"gap_chord": [0.75, 1.0, 1.25], "stagger_deg": [30.0, 45.0],
+    ...                            "elastic_axis": 0.5})                                  # doctest: +SKIP
+    >>> m.u_bar.shape                                                                      # doctest: +SKIP
+    (3, 2)
+    """
+    check_rotor(rotor)
+    axes, fixed = _parse_grid(grid)
+    if route not in _ROUTES:
+        raise ValueError(f"route must be one of {', '.join(map(repr, _ROUTES))}; got {route!r}")
+    if "elastic_axis" not in axes and "elastic_axis" not in fixed:
+        eta = getattr(rotor, "elastic_axis", None)
+        if eta is None:
+            raise ValueError("flutter_map needs the elastic axis: give grid['elastic_axis'] (a value or an axis), "
+                             "e.g. 0.5 for midchord, or Rotor(..., elastic_axis=...)")
+        fixed["elastic_axis"] = float(eta)
+    if aero is None:
+        factory = default_aero
+        missing = [n for n in ("gap_chord", "stagger_deg") if n not in axes and n not in fixed]
+        if missing:
+            raise ValueError(f"the default aero factory (Whitehead's cascade) needs {' and '.join(missing)} in the "
+                             "grid (a value or an axis)")
+    elif callable(getattr(aero, "coefficients", None)):
+        given = [n for n in _AERO if n in axes or n in fixed]
+        if given:
+            raise ValueError(f"aero is a model ({aero!r}), not a factory, but the grid gives {', '.join(given)}: "
+                             "pass a factory aero(gap_chord=..., ...) for a geometry grid")
+        model = aero_model(aero)
+        factory = _Constant(model)
+    elif callable(aero):
+        factory = aero
+    else:
+        raise TypeError(f"aero must be a factory aero(gap_chord=..., stagger_deg=..., mach=...) or an aerodynamic "
+                        f"model with coefficients(k, beta, axis); got {aero!r}")
+    if fit_options is None:
+        fit_options = {}
+    if not isinstance(fit_options, dict):
+        raise TypeError(f"fit_options must be a dict of fit_transient keywords; got {fit_options!r}")
+    if route == "exact" and fit_options:
+        raise ValueError("fit_options apply to the StateSpace route only (the exact route fits nothing)")
+    for bad in ("aero", "beta", "axis"):
+        if bad in fit_options:
+            raise ValueError(f"fit_options may not set {bad!r}: the map gives the aero model, the rotor's angles "
+                             "and the grid's elastic axis")
+    lo, hi = _u_range(u_bar_range, route)
+    if u_bar_design is not None:
+        u_bar_design = positive_scalar("u_bar_design", u_bar_design,
+                                       allowed="finite and > 0 (design reduced velocity U / (omega_0 b))")
+    n_scan = integer("n_scan", n_scan, minimum=3)
+    xtol = positive_scalar("xtol", xtol)
+    n_k = integer("n_k", n_k, minimum=4)
+    max_geometries = integer("max_geometries", max_geometries, minimum=1)
+    max_points = integer("max_points", max_points, minimum=1)
+
+    names = tuple(axes)
+    aero_names = tuple(n for n in names if MAP_PARAMETERS[n][0] == "aero")
+    rest_names = tuple(n for n in names if MAP_PARAMETERS[n][0] != "aero")
+    aero_shape = tuple(axes[n].size for n in aero_names)
+    rest_shape = tuple(axes[n].size for n in rest_names)
+    n_geo = math.prod(aero_shape)
+    n_rest = math.prod(rest_shape)
+    if n_geo > max_geometries or n_geo * n_rest > max_points:
+        hours = n_geo * _SECONDS_PER_GEOMETRY / 3600
+        raise ValueError(f"flutter_map: the grid asks for {n_geo} geometries (aerodynamic solutions, about "
+                         f"{hours:.3g} CPU-hours at ~{_SECONDS_PER_GEOMETRY:g} s each) and {n_geo * n_rest} flutter "
+                         f"points; the limits are max_geometries={max_geometries}, max_points={max_points}. Coarsen "
+                         "the grid, or raise the limits if you mean it")
+
+    geometries = np.empty(n_geo, dtype=object)
+    for i, idx in enumerate(np.ndindex(*aero_shape)):
+        geometries[i] = {n: float(axes[n][j]) for n, j in zip(aero_names, idx)}
+    rest_points = np.array([[axes[n][j] for n, j in zip(rest_names, idx)] for idx in np.ndindex(*rest_shape)],
+                           dtype=float).reshape(n_rest, len(rest_names))
+    spec = _Spec(factory=factory, aero_names=aero_names, rest_names=rest_names, rest_points=rest_points,
+                 fixed=dict(fixed), rotor=rotor, route=route, fit_options=dict(fit_options), u_bar_range=(lo, hi),
+                 n_scan=n_scan, xtol=xtol, k_range=tuple(k_range), n_k=n_k, u_bar_design=u_bar_design)
+    executor = _resolve_executor(executor)
+    if chunk_size is None:
+        chunk_size = 1 if executor is not None else n_geo
+    out = run_chunks(_geometry_chunk, geometries, (spec,), chunk_size, executor, progress, "flutter map",
+                     unit="geometry")
+
+    # (n_geo, n_rest) -> the grid's shape in the order of `names`
+    order = aero_names + rest_names
+    perm = [order.index(n) for n in names]
+
+    def shaped(arr):
+        return _frozen(np.transpose(arr.reshape(aero_shape + rest_shape), perm))
+
+    counts = {}
+    for messages in out["warnings"]:
+        for text in messages:
+            counts[text] = counts.get(text, 0) + 1
+    notes = tuple(f"{text} ({c} of {n_geo} geometries)" for text, c in sorted(counts.items()))
+    result = FlutterMap(
+        names=names, coordinates=types.MappingProxyType({n: _frozen(axes[n]) for n in names}),
+        fixed=types.MappingProxyType(dict(fixed)), kind=shaped(_KINDS[out["kind"]]), u_bar=shaped(out["u_bar"]),
+        k=shaped(out["k"]), frequency=shaped(out["frequency"]), nodal_diameter=shaped(out["nodal_diameter"]),
+        direction=shaped(_DIRECTIONS[out["direction"]]), interblade_phase=shaped(out["interblade_phase"]),
+        aerodynamic_damping=shaped(out["aerodynamic_damping"]), fit_error=shaped(out["fit_error"]),
+        outside_fit=shaped(out["outside_fit"]), unstable_at_start=shaped(out["unstable_at_start"]),
+        route=route, u_bar_range=(lo, hi), u_bar_design=u_bar_design, n_blades=rotor.n_blades,
+        aero=_describe(factory), warnings=notes)
+    if notes:
+        warnings.warn("flutter_map: " + "; ".join(notes), FlutterMapWarning, stacklevel=2)
+    if result.outside_fit.any():
+        warnings.warn(f"flutter_map: at {int(result.outside_fit.sum())} of {result.u_bar.size} points the flutter k "
+                      "lies outside the range the transient fit covers (see FlutterMap.outside_fit)",
+                      FlutterMapWarning, stacklevel=2)
+    return result
+
+
+@dataclass(frozen=True)
+class _Constant:
+    """A factory that returns one model (an aero model given for a grid without geometry)."""
+
+    model: object
+
+    def __call__(self):
+        return self.model
