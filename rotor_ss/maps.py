@@ -23,11 +23,11 @@ a few hundredths of that. So the grid is split into geometries (the aerodynamic 
   number depends only on its own geometry, so the map is the same whatever executor, chunk
   size or worker count ran it.
 
-The least-stable aerodynamic damping at a design speed (when ``u_bar_design`` is given) is the
-smallest zeta_A = -Im A_D / (nu k^2) (thesis (B8); report 001 (57)) over the traveling waves
-beta_r = 2 pi r / N of the tuned rotor at k = gamma / u_bar_design, from the same aerodynamics the
-route uses (the fit, or the exact coefficients): its zero contour and the contour
-u_bar = u_bar_design of the flutter speed are the same flutter boundary seen two ways.
+The least-stable damping at a design speed (when ``u_bar_design`` is given) is the damping ratio of the
+least-stable mode there, from the same aerodynamics the route uses (the model's eigenvalues, or the p-k
+iteration on the exact coefficients); without structural damping it is the aerodynamic damping zeta_A
+of thesis Appendix B. Its zero contour and the contour u_bar = u_bar_design of the flutter speed are the
+same flutter boundary seen two ways.
 """
 
 from __future__ import annotations
@@ -48,7 +48,8 @@ from ._chunks import run_chunks
 from ._validate import aero_model, check_rotor, integer, positive_scalar, real_array
 from ._warnings import RotorSSWarning
 from .aero.notation import transfer_axis
-from .flutter import aerodynamic_damping, find_flutter, frequency_domain_flutter
+from .flutter import find_flutter, frequency_domain_flutter
+from .model import cascade_matrices
 from .multiblade import interblade_phase_angles, traveling_wave_angles
 from .rotor import Rotor
 from .transient import fit_transient
@@ -239,14 +240,37 @@ class _Spec:
     u_bar_design: float | None
 
 
-def _least_stable_damping(source, rotor, eta, u_design):
-    """min_r zeta_A(gamma / u_design, beta_r) of the tuned rotor (thesis (B8)), torsion."""
+def _least_stable_state_space(rotor, fit, u_design):
+    """min over the modes of -Re p / |p| of the blade-row model at u_design (thesis (3-32)-(3-34), Appendix B)."""
+    lam = cascade_matrices(rotor, fit).eigenvalues(np.array([u_design]))[0]
+    lam = lam[np.abs(lam) > 1e-12]
+    return float(np.min(-lam.real / np.abs(lam)))
+
+
+def _least_stable_exact(rotor, aero, eta, u_design, iterations=60):
+    """min over the traveling waves of Im(gamma) / |gamma| by the p-k iteration on the exact coefficients.
+
+    Per wave beta_r (tuned torsion blades, motion exp(i gamma tau)):
+    gamma^2 - 2 i zeta gamma_a gamma - gamma_a^2 + (2 u^2 / nu) A_D(k, beta_r) = 0 (thesis (B4)) with
+    k = Re(gamma) / u, iterated to a fixed point; at the flutter point of the k method gamma is real, so the sign
+    of the damping changes where the exact map's flutter speed crosses u_design. nan for mistuned or
+    bending-torsion rotors.
+    """
+    if not rotor.is_tuned or rotor.n_dof != 1:
+        return np.nan
     n = rotor.n_blades
-    k = float(rotor.frequency_ratio.mean()) / u_design
-    nu = float(rotor.inertia_ratio.mean())
+    nu, ga, zeta = (float(x[0]) for x in (rotor.inertia_ratio, rotor.frequency_ratio, rotor.damping_ratio))
     beta = traveling_wave_angles(n)
-    z = aerodynamic_damping(source, np.full(n, k), beta, dof="torsion", inertia_ratio=nu, axis=eta)
-    return float(np.min(z))
+    gamma = np.full(n, ga, dtype=complex)
+    for _ in range(iterations):
+        k = np.maximum(gamma.real, 1e-6) / u_design
+        A = np.asarray(aero.coefficients(k, beta, axis=eta))[..., 1, 1]
+        new = 1j * zeta * ga + np.sqrt(ga**2 * (1 - zeta**2) - (2 * u_design**2 / nu) * A + 0j)
+        done = np.max(np.abs(new - gamma)) < 1e-12
+        gamma = new
+        if done:
+            break
+    return float(np.min(gamma.imag / np.abs(gamma)))
 
 
 def _geometry_chunk(items, spec):
@@ -257,7 +281,7 @@ def _geometry_chunk(items, spec):
         "frequency": np.full((n_geo, n_rest), np.nan), "kind": np.zeros((n_geo, n_rest), dtype=int),
         "nodal_diameter": np.full((n_geo, n_rest), -1), "direction": np.zeros((n_geo, n_rest), dtype=int),
         "interblade_phase": np.full((n_geo, n_rest), np.nan),
-        "aerodynamic_damping": np.full((n_geo, n_rest), np.nan), "fit_error": np.full((n_geo, n_rest), np.nan),
+        "least_stable_damping": np.full((n_geo, n_rest), np.nan), "fit_error": np.full((n_geo, n_rest), np.nan),
         "outside_fit": np.zeros((n_geo, n_rest), dtype=bool),
         "unstable_at_start": np.zeros((n_geo, n_rest), dtype=bool),
         "warnings": np.empty(n_geo, dtype=object),
@@ -288,13 +312,15 @@ def _one_geometry(geometry, spec, rest, out, i):
             out["fit_error"][i, j] = np.nan if fit.max_error is None else fit.max_error
             lo, hi = fit.k_range
             out["outside_fit"][i, j] = bool(res.found and not (lo - 1e-9 <= res.k <= hi * (1 + 1e-9) + 1e-9))
-            source = fit
+            if spec.u_bar_design is not None:
+                out["least_stable_damping"][i, j] = _least_stable_state_space(rotor, fit, spec.u_bar_design)
         else:
             extra = {"axis": eta} if _EXACT_TAKES_AXIS else {}
             target = rotor if _EXACT_TAKES_AXIS else dataclasses.replace(rotor, elastic_axis=eta)
             res = frequency_domain_flutter(target, shared, u_bar_range=spec.u_bar_range, k_range=spec.k_range,
                                            n_k=spec.n_k, xtol=min(spec.xtol, 1e-12), **extra)
-            source = shared
+            if spec.u_bar_design is not None:
+                out["least_stable_damping"][i, j] = _least_stable_exact(rotor, shared, eta, spec.u_bar_design)
         out["kind"][i, j] = int(np.flatnonzero(_KINDS == res.kind)[0])
         out["unstable_at_start"][i, j] = bool(getattr(res, "unstable_at_start", res.kind == "unstable"))
         if res.found:
@@ -303,8 +329,6 @@ def _one_geometry(geometry, spec, rest, out, i):
                 out["nodal_diameter"][i, j] = res.nodal_diameter
                 out["direction"][i, j] = int(np.flatnonzero(_DIRECTIONS == res.direction)[0])
                 out["interblade_phase"][i, j] = res.interblade_phase
-        if spec.u_bar_design is not None:
-            out["aerodynamic_damping"][i, j] = _least_stable_damping(source, rotor, eta, spec.u_bar_design)
 
 
 # ---------------------------------------------------------------------- result
@@ -315,7 +339,7 @@ def _frozen(arr):
 
 
 _FIELDS = ("kind", "u_bar", "k", "frequency", "nodal_diameter", "direction", "interblade_phase",
-           "aerodynamic_damping", "fit_error", "outside_fit", "unstable_at_start")
+           "least_stable_damping", "fit_error", "outside_fit", "unstable_at_start")
 
 
 @dataclass(frozen=True, eq=False)
@@ -345,9 +369,13 @@ class FlutterMap:
         "forward", "backward", "standing" ("" where none).
     interblade_phase : ndarray
         Dominant interblade phase angle in (-pi, pi] (radians; nan where none).
-    aerodynamic_damping : ndarray
-        Least-stable zeta_A at ``u_bar_design`` over the tuned traveling waves (thesis (B8));
-        nan without ``u_bar_design``.
+    least_stable_damping : ndarray
+        Damping ratio of the least-stable mode at ``u_bar_design`` (nan without it): StateSpace
+        route, min -Re p / |p| over the eigenvalues of the model (3-32)-(3-34); exact route, min
+        Im gamma / |gamma| over the traveling waves by the p-k iteration on the exact coefficients
+        (tuned torsion rotors; nan otherwise). Without structural damping it is the aerodynamic
+        damping zeta_A of the least-stable wave (thesis Appendix B, (B7)); negative where the row
+        flutters at the design speed.
     fit_error : ndarray
         Largest error of the transient fit used (StateSpace route; nan on the exact route).
     outside_fit : ndarray of bool
@@ -375,7 +403,7 @@ class FlutterMap:
     nodal_diameter: np.ndarray
     direction: np.ndarray
     interblade_phase: np.ndarray
-    aerodynamic_damping: np.ndarray
+    least_stable_damping: np.ndarray
     fit_error: np.ndarray
     outside_fit: np.ndarray
     unstable_at_start: np.ndarray
@@ -668,7 +696,7 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
         fixed=types.MappingProxyType(dict(fixed)), kind=shaped(_KINDS[out["kind"]]), u_bar=shaped(out["u_bar"]),
         k=shaped(out["k"]), frequency=shaped(out["frequency"]), nodal_diameter=shaped(out["nodal_diameter"]),
         direction=shaped(_DIRECTIONS[out["direction"]]), interblade_phase=shaped(out["interblade_phase"]),
-        aerodynamic_damping=shaped(out["aerodynamic_damping"]), fit_error=shaped(out["fit_error"]),
+        least_stable_damping=shaped(out["least_stable_damping"]), fit_error=shaped(out["fit_error"]),
         outside_fit=shaped(out["outside_fit"]), unstable_at_start=shaped(out["unstable_at_start"]),
         route=route, u_bar_range=(lo, hi), u_bar_design=u_bar_design, n_blades=rotor.n_blades,
         aero=_describe(factory), warnings=notes)

@@ -869,7 +869,7 @@ _MAP_LABELS = {
     "frequency_ratio": "frequency ratio gamma", "damping_ratio": "structural damping ratio zeta",
     "u_bar": "flutter reduced velocity u_bar = U / (omega_0 b)", "k": "flutter reduced frequency k",
     "frequency": "flutter frequency gamma = omega / omega_0", "nodal_diameter": "flutter nodal diameter",
-    "aerodynamic_damping": "least-stable aerodynamic damping zeta_A at u_bar_design",
+    "least_stable_damping": "least-stable damping ratio at u_bar_design (zeta_A without structural damping)",
     "fit_error": "max error of the transient fit",
 }
 
@@ -889,7 +889,7 @@ def flutter_map_plot(fmap, field="u_bar", ax=None, title=None, select=None, anno
     ----------
     fmap : FlutterMap
     field : str
-        "u_bar", "k", "frequency", "nodal_diameter", "aerodynamic_damping" or "fit_error".
+        "u_bar", "k", "frequency", "nodal_diameter", "least_stable_damping" or "fit_error".
     select : dict, optional
         {axis name: value} for the axes beyond two.
     annotate : bool
@@ -898,7 +898,7 @@ def flutter_map_plot(fmap, field="u_bar", ax=None, title=None, select=None, anno
     -------
     control.ControlPlot
     """
-    allowed = ("u_bar", "k", "frequency", "nodal_diameter", "aerodynamic_damping", "fit_error")
+    allowed = ("u_bar", "k", "frequency", "nodal_diameter", "least_stable_damping", "fit_error")
     if field not in allowed:
         raise ValueError(f"field must be one of {', '.join(map(repr, allowed))}; got {field!r}")
     select = dict(select or {})

@@ -15,6 +15,8 @@ Subcommands (``rotor-ss SUBCOMMAND --help`` explains each option):
     Engine-order forced response (thesis Chapter 4, Figures 16-22).
 ``impulse``
     Ring-down after an impulse on one blade (thesis Figure 23).
+``map``
+    A flutter map over ranges of s/c, stagger, Mach, axis, inertia, frequency, damping.
 ``reproduce``
     Every table and figure of both documents, with deviations (REPORT.md).
 ``config``
@@ -597,6 +599,118 @@ def _config(args):
     return 0
 
 
+# ------------------------------------------------------------------------------ map
+_MAP_OPTIONS = {  # argparse dest -> [map] key
+    "map_gap_chord": "gap_chord", "map_stagger": "stagger_deg", "map_mach": "mach", "map_axis": "axis",
+    "map_inertia_ratio": "inertia_ratio", "map_frequency_ratio": "frequency_ratio",
+    "map_damping_ratio": "damping_ratio", "map_route": "route", "map_u_design": "u_bar_design",
+    "map_workers": "workers", "map_field": "field",
+}
+_MAP_LABELS = {"map_gap_chord": "--gap-chord", "map_stagger": "--stagger", "map_mach": "--mach", "map_axis": "--axis",
+               "map_inertia_ratio": "--inertia-ratio", "map_frequency_ratio": "--frequency-ratio",
+               "map_damping_ratio": "--damping-ratio", "map_route": "--route", "map_u_design": "--u-design",
+               "map_workers": "--workers", "map_field": "--field"}
+
+
+def _map_case(args):
+    """The case with the map's options: --config, the case options, then the ranges of [map]."""
+    from .config import parse_range
+    case = _case(args)
+    changes, labels = {}, {}
+    for dest, key in _MAP_OPTIONS.items():
+        value = getattr(args, dest, None)
+        if value is None:
+            continue
+        if isinstance(value, str) and dest not in ("map_route", "map_field"):
+            value = parse_range(value, _MAP_LABELS[dest]).tolist()
+            value = value[0] if len(value) == 1 else value
+        changes[f"map.{key}"] = value
+        labels[f"map.{key}"] = _MAP_LABELS[dest]
+    return case.replace(changes, labels) if changes else case
+
+
+def _map(args):
+    import concurrent.futures as cf
+
+    import rotor_ss as rs
+    from .config import map_grid
+    case = _map_case(args)
+    grid = map_grid(case)
+    if not any(np.ndim(v) == 1 for v in grid.values()):
+        raise CommandError("give at least one range, e.g. --gap-chord 0.5:2:0.1 --stagger 0:60:5 (or [map] keys in "
+                           "--config FILE)")
+    m, f = case.values["map"], case.values["fit"]
+    route = m["route"]
+    aero = None if case["aero.model"] == "whitehead" else case.aero()
+    fit_options = None
+    if route == "state-space":
+        fit_options = {"method": f["method"], "k_max": f["k_max"]}
+        if f["method"] == "least-squares":
+            fit_options["lags"] = f["lags"]
+    kwargs = dict(aero=aero, route=route, fit_options=fit_options, u_bar_design=m["u_bar_design"],
+                  u_bar_range=case.u_bar_range)
+    t0 = time.perf_counter()
+    if m["workers"] > 1:
+        with cf.ProcessPoolExecutor(max_workers=m["workers"]) as pool:
+            fmap = rs.flutter_map(case.rotor(), grid, executor=pool, **kwargs)
+    else:
+        fmap = rs.flutter_map(case.rotor(), grid, **kwargs)
+    seconds = time.perf_counter() - t0
+    if args.figure:
+        title = f"{case.describe()}: flutter map ({route})"
+        _write_figure(args.figure, lambda: fmap.plot(field=m["field"], title=title))
+    if args.csv:
+        path = pathlib.Path(args.csv)
+        with AtomicDirectory(path.parent) as out:
+            fmap.to_csv(out.path(path.name))
+    if args.json:
+        out = fmap.to_dict()
+        out.update({"case": case.describe(), "seconds": seconds})
+        if args.figure:
+            out["figure"] = str(args.figure)
+        if args.csv:
+            out["csv"] = str(args.csv)
+        _emit_json(out)
+        return 0
+    print(f"Flutter map ({route}): {case.describe()}")
+    print("  axes: " + ", ".join(f"{n} {fmap.coordinates[n][0]:g}..{fmap.coordinates[n][-1]:g} "
+                                 f"({fmap.coordinates[n].size})" for n in fmap.names)
+          + f"; {fmap.u_bar.size} points in {seconds:.1f} s")
+    print("  flutter u_bar (nodal diameter and direction: F forward, B backward, S standing; - no flutter in "
+          f"{case.u_bar_range[0]:g}..{case.u_bar_range[1]:g}, d divergence)")
+    if len(fmap.names) <= 2:
+        first = fmap.names[0]
+        second = fmap.names[1] if len(fmap.names) == 2 else None
+        cols = fmap.coordinates[second] if second else [None]
+        corner = first + (" \\ " + second if second else "")
+        print(f"  {corner:>22} " + " ".join(
+            f"{c:>10g}" if c is not None else f"{'u_bar':>10}" for c in cols))
+        for i, x in enumerate(fmap.coordinates[first]):
+            cells = []
+            for j in range(len(cols)):
+                idx = (i, j) if second else (i,)
+                kind = fmap.kind[idx]
+                if kind == "flutter":
+                    cells.append(f"{fmap.u_bar[idx]:6.3f} {fmap.nodal_diameter[idx]}{fmap.direction[idx][:1].upper()}")
+                elif kind == "divergence":
+                    cells.append(f"{fmap.u_bar[idx]:6.3f} d")
+                else:
+                    cells.append("-")
+            print(f"  {x:>22g} " + " ".join(f"{c:>10}" for c in cells))
+    else:
+        for rec in fmap.records():
+            print("  " + ", ".join(f"{n} = {rec[n]:g}" for n in fmap.names) + f": {rec['kind']}"
+                  + (f" at u_bar = {rec['u_bar']:.4f} ({rec['nodal_diameter']} ND {rec['direction']})"
+                     if rec["u_bar"] is not None else ""))
+    for note in fmap.warnings:
+        print(f"  note: {note}")
+    if args.figure:
+        print(f"  contour chart written to {args.figure}")
+    if args.csv:
+        print(f"  table written to {args.csv}")
+    return 0
+
+
 # ------------------------------------------------------------------------------ parser
 _EPILOG = """\
 Terms (thesis report): u_bar = U / (omega_0 b) reduced velocity, k = omega b / U reduced frequency,
@@ -691,6 +805,8 @@ def build_parser():
     p.add_argument("--figure", metavar="PNG", help="write the ring-down figure to this file")
     _add_case_options(p, flutter_range=False)
 
+    _add_map_parser(add)
+
     p = add("reproduce", _reproduce, "every table and figure of both documents, with deviations",
             "Regenerate every table and figure of the thesis and of report 001 that the toolkit computes, each "
             "beside the document's printed numbers with the deviation, as a Markdown report (REPORT.md), "
@@ -703,6 +819,50 @@ def build_parser():
             "terms (rotor-ss config > rotor.toml). With --check FILE: validate a file.")
     p.add_argument("--check", metavar="FILE", help="validate this TOML file and describe the rotor")
     return parser
+
+
+def _add_map_parser(add):
+    p = add("map", _map, "flutter map over ranges of s/c, stagger, Mach, axis, inertia, frequency, damping",
+            "Flutter point (u_bar, k, nodal diameter and direction) at every point of a grid of design parameters "
+            "(rotor_ss.flutter_map): each RANGE is 'start:stop:step' (stop included), 'a,b,c' or one value; "
+            "parameters not given stay at the case's values (--config FILE, defaults: the thesis's rotor). The "
+            "cascade is solved once per geometry and moved exactly to every elastic axis. Example: rotor-ss map "
+            "--gap-chord 0.5:2:0.1 --stagger 0:60:5 --figure map.png --json")
+    g = p.add_argument_group("map axes (RANGE: start:stop:step, a,b,c or a value)")
+    g.add_argument("--gap-chord", dest="map_gap_chord", metavar="RANGE", help="gap-to-chord ratio s/c")
+    g.add_argument("--stagger", dest="map_stagger", metavar="RANGE", help="stagger angle xi, degrees")
+    g.add_argument("--mach", dest="map_mach", metavar="RANGE", help="Mach number (0: incompressible)")
+    g.add_argument("--axis", dest="map_axis", metavar="RANGE", help="elastic axis eta (fraction of chord aft of the LE)")
+    g.add_argument("--inertia-ratio", dest="map_inertia_ratio", metavar="RANGE", help="inertia ratio nu")
+    g.add_argument("--frequency-ratio", dest="map_frequency_ratio", metavar="RANGE",
+                   help="mean blade frequency ratio gamma")
+    g.add_argument("--damping-ratio", dest="map_damping_ratio", metavar="RANGE", help="structural damping ratio zeta")
+    g = p.add_argument_group("map options")
+    g.add_argument("--route", dest="map_route", choices=("state-space", "exact"),
+                   help="state-space (transient fit and poles, default) or exact (frequency domain, no fit)")
+    g.add_argument("--u-design", dest="map_u_design", type=float, metavar="U",
+                   help="design reduced velocity: draw the flutter boundary u_bar = U and map the least-stable "
+                        "aerodynamic damping there")
+    g.add_argument("--workers", dest="map_workers", type=int, metavar="W", help="worker processes (default 1)")
+    g.add_argument("--field", dest="map_field",
+                   choices=("u_bar", "k", "frequency", "nodal_diameter", "least_stable_damping", "fit_error"),
+                   help="quantity of the contour chart (default u_bar)")
+    g.add_argument("--figure", metavar="PNG", help="write the contour chart with the flutter boundary to this file")
+    g.add_argument("--csv", metavar="FILE", help="write one row per grid point to this CSV file")
+    g = p.add_argument_group("rotor and aerodynamics (defaults: the thesis's nine-blade rotor; --config FILE, then "
+                             "these options)")
+    g.add_argument("--config", metavar="FILE", help="TOML file (see 'rotor-ss config'); its [map] table gives ranges")
+    g.add_argument("--blades", type=int, metavar="N", help="number of blades N")
+    g.add_argument("--mistuning", choices=("none", "one", "alternate", "random"),
+                   help="mistuning pattern kept at every point (Section 3.3)")
+    g.add_argument("--level", type=float, metavar="X", help="mistuning level (0.05 = 5 %%)")
+    g.add_argument("--aero", choices=("whitehead", "theodorsen"), help="aerodynamics (default whitehead)")
+    g.add_argument("--fit", dest="fit_method", choices=("least-squares", "three-point"),
+                   help="transient fit of the StateSpace route (default least-squares, 3 lags)")
+    g.add_argument("--lags", type=int, metavar="L", help="lag states of the least-squares fit")
+    g.add_argument("--k-max", type=float, metavar="K", help="fitted range 0 <= k <= K")
+    g.add_argument("--u-min", dest="u_bar_min", type=float, metavar="U", help="lower end of the u_bar search")
+    g.add_argument("--u-max", dest="u_bar_max", type=float, metavar="U", help="upper end of the u_bar search")
 
 
 def main(argv=None):

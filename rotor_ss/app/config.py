@@ -1,6 +1,6 @@
 """A rotor and its aerodynamics described in a TOML file (``rotor-ss --config FILE``).
 
-The file has up to seven tables; every key is optional and defaults to the
+The file has up to eight tables; every key is optional and defaults to the
 thesis's nine-blade case (N = 9, stagger 45 deg, s/c = 1, elastic axis at
 midchord, nu = 86.2, no structural damping, thesis Section 3.2). ``rotor-ss
 config`` prints the documented file below; ``rotor-ss config --check FILE``
@@ -53,6 +53,13 @@ validates one.
     u_bar = 2.0
     tau_max = 600.0              # nondimensional time omega_0 t
     points = 3000
+
+    [map]                        # a flutter map (rotor-ss map): ranges "start:stop:step", lists or values
+    gap_chord = "0.5:2:0.1"      # axes of the map; keys not given stay at [aero] / [rotor]
+    stagger_deg = "0:60:5"       # also mach, axis, inertia_ratio, frequency_ratio, damping_ratio
+    route = "state-space"        # state-space | exact
+    # u_bar_design = 2.5         # the flutter boundary u_bar = u_bar_design
+    workers = 1                  # worker processes
 
 Errors name the file, the line and the key, e.g.
 ``rotor.toml:7: key 'rotor.inertia_ratio' must be > 0; got -3``; they are
@@ -163,6 +170,36 @@ SCHEMA = {
     },
 }
 
+# [map]: a flutter map (rotor-ss map, rotor_ss.flutter_map): each geometry or structural key is a range
+# "start:stop:step" (stop included), a list of values or one value; keys not given stay at the [aero] / [rotor]
+# values of the case.
+SCHEMA["map"] = {
+    "gap_chord": Key("range", None, "s/c: 'start:stop:step', a list, or one value (default aero.gap_chord)",
+                     minimum=0.0, strict=True, optional=True, example="0.5:2:0.1"),
+    "stagger_deg": Key("range", None, "stagger in degrees (default aero.stagger_deg)", minimum=-90.0, strict=True,
+                       maximum=90.0, optional=True, example="0:60:5"),
+    "mach": Key("range", None, "Mach number 0 <= M < 1 (0: incompressible; default 0)", minimum=0.0, maximum=1.0,
+                optional=True, example="0:0.6:0.2"),
+    "axis": Key("range", None, "elastic axis eta (default aero.axis)", optional=True, example="0.3:0.6:0.1"),
+    "inertia_ratio": Key("range", None, "nu (default rotor.inertia_ratio)", minimum=0.0, strict=True,
+                         optional=True, example="50:150:25"),
+    "frequency_ratio": Key("range", None, "gamma, the mean blade frequency (default rotor.frequency_ratio)",
+                           minimum=0.0, strict=True, optional=True, example="0.8:1.2:0.1"),
+    "damping_ratio": Key("range", None, "structural damping zeta (default rotor.damping_ratio)", minimum=0.0,
+                         optional=True, example="0:0.01:0.005"),
+    "route": Key("str", "state-space", "state-space (fit + poles) | exact (frequency domain, no fit)",
+                 choices=("state-space", "exact")),
+    "u_bar_design": Key("float", None, "design reduced velocity: the flutter boundary u_bar = u_bar_design",
+                        minimum=0.0, strict=True, optional=True, example=2.5),
+    "workers": Key("int", 1, "worker processes (1: this process)", minimum=1),
+    "field": Key("str", "u_bar", "quantity of the contour chart",
+                 choices=("u_bar", "k", "frequency", "nodal_diameter", "least_stable_damping", "fit_error")),
+}
+#: the [map] keys that are axes of the map, and the flutter_map grid names they stand for
+MAP_AXES = {"gap_chord": "gap_chord", "stagger_deg": "stagger_deg", "mach": "mach", "axis": "elastic_axis",
+            "inertia_ratio": "inertia_ratio", "frequency_ratio": "frequency_ratio", "damping_ratio": "damping_ratio"}
+MAX_RANGE_VALUES = 100_000
+
 _TABLE_DOCS = {
     "rotor": "the blades (thesis (3-6), (3-10), (3-11))",
     "mistuning": "thesis Section 3.3, (3-22)-(3-25)",
@@ -171,6 +208,7 @@ _TABLE_DOCS = {
     "flutter": "search range of the reduced velocity u_bar = U / (omega_0 b)",
     "forced": "engine-order forced response (Chapter 4)",
     "impulse": "impulse on one blade (Section 4.2, Figure 23)",
+    "map": "flutter map over ranges of these keys (rotor-ss map)",
 }
 
 
@@ -476,6 +514,8 @@ def _check_value(spec, dotted, value, where):
     def fail(what):
         raise ConfigError(f"key '{dotted}' {what}; got {_show(value)}", **where)
 
+    if spec.kind == "range":
+        return _check_range(spec, dotted, value, where)
     if spec.kind == "str":
         if not isinstance(value, str):
             fail("must be a string" + (f" ({' | '.join(spec.choices)})" if spec.choices else ""))
@@ -643,3 +683,91 @@ def _near(word, options):
     import difflib
     got = difflib.get_close_matches(word, list(options), n=1, cutoff=0.6)
     return got[0] if got else None
+
+
+# ----------------------------------------------------------------------------- flutter maps
+def parse_range(text, name="range"):
+    """Values of a range 'start:stop:step' (stop included when it falls on the grid), 'a,b,c' or one number.
+
+    Raises ValueError naming ``name`` (a key or an option) for anything else: a step <= 0, a stop below the
+    start, more than MAX_RANGE_VALUES values, or a token that is not a finite number.
+    """
+    if isinstance(text, bool):
+        raise ValueError(f"{name} must be a range 'start:stop:step', a list or a number; got {text!r}")
+    if isinstance(text, (int, float)):
+        values = np.array([float(text)])
+    elif isinstance(text, (list, tuple)):
+        if not text or any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in text):
+            raise ValueError(f"{name} must be a non-empty list of numbers; got {text!r}")
+        values = np.array(text, dtype=float)
+    elif isinstance(text, str):
+        def number(token):
+            try:
+                v = float(token)
+            except ValueError:
+                raise ValueError(f"{name}: {token.strip()!r} is not a number (write 'start:stop:step', e.g. "
+                                 f"'0.5:2:0.1', or 'a,b,c', or one number); got {text!r}") from None
+            if not np.isfinite(v):
+                raise ValueError(f"{name}: values must be finite; got {text!r}")
+            return v
+        if ":" in text:
+            parts = text.split(":")
+            if len(parts) != 3:
+                raise ValueError(f"{name} must be 'start:stop:step' (three numbers); got {text!r}")
+            start, stop, step = (number(t) for t in parts)
+            if step <= 0:
+                raise ValueError(f"{name}: the step of '{text}' must be > 0")
+            if stop < start:
+                raise ValueError(f"{name}: the range '{text}' runs backwards (stop < start); write it "
+                                 f"'{parts[1]}:{parts[0]}:{parts[2]}'")
+            count = int(np.floor((stop - start) / step * (1 + 1e-12) + 1e-9)) + 1
+            if count > MAX_RANGE_VALUES:
+                raise ValueError(f"{name}: '{text}' has {count} values, more than {MAX_RANGE_VALUES}")
+            values = np.array([float(f"{v:.12g}") for v in start + step * np.arange(count)])   # 0.6, not 0.6000000000000001
+        else:
+            values = np.array([number(t) for t in text.split(",")])
+    else:
+        raise ValueError(f"{name} must be a range 'start:stop:step', a list or a number; got {text!r}")
+    return values
+
+
+def _check_range(spec, dotted, value, where):
+    """A [map] key: its values (1-d array), or a float when it is one number."""
+    try:
+        values = parse_range(value, f"key '{dotted}'")
+    except ValueError as exc:
+        raise ConfigError(str(exc), **where) from None
+    if spec.minimum is not None:
+        bad = values <= spec.minimum if spec.strict else values < spec.minimum
+        if np.any(bad):
+            raise ConfigError(f"key '{dotted}' values must be {'>' if spec.strict else '>='} {spec.minimum:g}; got "
+                              f"{_show(value)}", **where)
+    if spec.maximum is not None and np.any(values >= spec.maximum):
+        raise ConfigError(f"key '{dotted}' values must be < {spec.maximum:g}; got {_show(value)}", **where)
+    return float(values[0]) if isinstance(value, (int, float)) else values
+
+
+def map_grid(case):
+    """The ``rotor_ss.flutter_map`` grid of a case's [map] table: its ranges as axes, the rest fixed at the case's values.
+
+    Returns
+    -------
+    dict
+        grid name -> 1-d array (an axis) or float (fixed), with at least the geometry and the elastic axis.
+    """
+    m, a = case.values["map"], case.values["aero"]
+    grid = {}
+    if a["model"] == "whitehead":
+        grid.update(gap_chord=a["gap_chord"], stagger_deg=a["stagger_deg"])
+    grid["elastic_axis"] = a["axis"]
+    for key, name in MAP_AXES.items():
+        value = m.get(key)
+        if value is None:
+            continue
+        if name in ("gap_chord", "stagger_deg", "mach") and a["model"] != "whitehead":
+            raise ConfigError(f"key 'map.{key}' needs a geometry: aero.model = '{a['model']}' has no {key}", key=f"map.{key}")
+        if isinstance(value, np.ndarray) and value.size > 1:
+            grid[name] = value
+        else:
+            grid[name] = float(np.atleast_1d(value)[0])
+    return grid
