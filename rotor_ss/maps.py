@@ -642,6 +642,9 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
             raise ValueError(f"fit_options may not set {bad!r}: the map gives the aero model, the rotor's angles "
                              "and the grid's elastic axis")
     lo, hi = _u_range(u_bar_range, route)
+    for name, value in (("u_bar_design", u_bar_design), ("xtol", xtol)):
+        if isinstance(value, (bool, np.bool_)):
+            raise TypeError(f"{name} must be a number; got {value!r}")
     if u_bar_design is not None:
         u_bar_design = positive_scalar("u_bar_design", u_bar_design,
                                        allowed="finite and > 0 (design reduced velocity U / (omega_0 b))")

@@ -14,6 +14,7 @@ module                 holds
 :mod:`.montecarlo`     :func:`mistuning_samples`, :func:`monte_carlo_forced_response`,
                        :func:`monte_carlo_flutter`
 :mod:`.worstcase`      :func:`worst_case_mistuning`
+:mod:`.intentional`    :func:`intentional_mistuning`, :func:`mistuning_patterns` (issue 15)
 ``._kernels``          batched numerical kernels (private)
 ``._chunks``           chunked runs on an executor (private)
 =====================  ==================================================================
@@ -63,6 +64,8 @@ from .forced import *  # noqa: F401,F403
 from .model import *  # noqa: F401,F403
 from .montecarlo import *  # noqa: F401,F403
 from .worstcase import *  # noqa: F401,F403
+from . import intentional
+from .intentional import *  # noqa: F401,F403
 
 __all__ = (bounds.__all__[:1] + model.__all__ + montecarlo.__all__[:1] + bounds.__all__[1:] + forced.__all__
-           + flutter.__all__ + montecarlo.__all__[1:] + worstcase.__all__)
+           + flutter.__all__ + montecarlo.__all__[1:] + worstcase.__all__ + intentional.__all__)

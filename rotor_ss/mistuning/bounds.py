@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validate import check_u_bar, integer, nonnegative_scalar
+from .._validate import real_array
 from ..multiblade import traveling_wave_basis
 from .model import as_model
 
@@ -169,3 +170,183 @@ def damping_regime(rotor, fit, u_bar, engine_order, *, through="inertia", axis=N
     model = as_model(rotor, fit, through, axis)
     rtol = nonnegative_scalar("rtol", rtol, allowed="finite and >= 0 (relative spread of decay rates)")
     return regime_of(model, float(check_u_bar(u_bar)), engine_order, rtol)
+
+
+# ------------------------------------------------- Martel & Sanchez-Alvarez refinement (issue 15)
+__all__ += ["AmplificationBound", "martel_bound"]
+
+@dataclass(frozen=True, eq=False)
+class AmplificationBound:
+    """Whitehead's bound and its refinement for non-uniform (aerodynamic) damping (:func:`martel_bound`).
+
+    Attributes
+    ----------
+    n_blades, engine_order, forced_wave : int
+        forced_wave m = -n mod N, beta_m = 2 pi m / N.
+    frequency : float
+        The tuned forced wave's resonance frequency omega_m = Im p_m, where the dissipation is taken.
+    dissipation : ndarray (N,)
+        d_k = Im z_k(omega_m) of each traveling wave k: the dissipative part of its dynamic stiffness
+        z_k (docs/theory.md (M1)), per unit blade inertia and force scale of the model; the tuned resonant
+        amplitude is 1 / d_m.
+    ratio : ndarray (N,)
+        d_m / d_k (1 for the forced wave).
+    bound : float
+        (1 + sqrt(1 + sum_{k != m} d_m / d_k)) / 2 (docs/theory.md (M5)), the largest amplification any
+        conservative mistuning can give near the tuned resonance; Whitehead's (1 + sqrt N) / 2 when
+        every wave is damped alike.
+    band_bound : float
+        The same argument frequency by frequency over ``omega`` (M6): max_w B(w) / tuned peak, a bound on
+        the amplification whatever the frequency of the mistuned peak in the band (it carries the
+        frequency factor omega_m / omega of viscous damping, a few per cent of the bound).
+    whitehead : float
+        (1 + sqrt N) / 2.
+    omega : ndarray
+        The band of ``band_bound``.
+    band_amplitude : ndarray
+        B(omega) on that band: the bound on max_j |alpha_j(omega)| per unit blade force at each frequency.
+    tuned_peak : float
+        max_w 1 / |z_m(w)| over the band (the tuned resonant amplitude per unit blade force).
+    regime : str
+        "uniform" (bound = Whitehead), "forced least damped" (bound <= Whitehead: mistuning can feed
+        only better-damped waves; it may even lower the response), "non-uniform" (bound > Whitehead:
+        a wave less damped than the forced one can be fed) or "unstable" (a wave has d_k <= 0: no bound).
+    """
+
+    n_blades: int
+    engine_order: int
+    forced_wave: int
+    frequency: float
+    dissipation: np.ndarray
+    ratio: np.ndarray
+    bound: float
+    band_bound: float
+    whitehead: float
+    omega: np.ndarray
+    band_amplitude: np.ndarray
+    tuned_peak: float
+    regime: str
+
+    @property
+    def description(self):
+        """One sentence for reports: the two bounds and which waves set them."""
+        weakest = int(np.argmin(self.dissipation))
+        return (f"{self.regime} damping: Whitehead {self.whitehead:.3f}, refined bound {self.bound:.3f} "
+                f"(band {self.band_bound:.3f}); forced wave beta = {360.0 * self.forced_wave / self.n_blades:.0f} deg, "
+                f"least dissipative wave beta = {360.0 * weakest / self.n_blades:.0f} deg with "
+                f"d_m / d_k = {self.ratio[weakest]:.3g}")
+
+
+def _bound_of(ratios):
+    """(1 + sqrt(1 + sum_{k != m} d_m / d_k)) / 2 over the last axis (the forced wave's own ratio 1 excluded)."""
+    return 0.5 * (1.0 + np.sqrt(1.0 + ratios.sum(axis=-1) - 1.0))
+
+
+def martel_bound(rotor, fit, u_bar, engine_order, *, through="inertia", axis=None, omega=None, max_deviation=None,
+                 n_omega=400, rtol=0.02):
+    """Largest mistuned forced-response amplification with non-uniform modal damping (Martel & Sanchez-Alvarez).
+
+    C. Martel, J. J. Sanchez-Alvarez, "Maximum mistuning amplification of the forced response vibration of
+    turbomachinery rotors in the presence of aerodynamic damping", J. Sound Vib. 397 (2017) 108-122,
+    extend Whitehead's (1 + sqrt N) / 2 (:func:`whitehead_bound`) to traveling waves that are damped
+    differently, as aerodynamic damping makes them. In this toolkit's notation (docs/theory.md (M1)-(M6)):
+    the tuned rotor's dynamic stiffness is diagonal in the traveling waves, z_k(omega) (the forced
+    response of wave k is 1 / z_k, thesis (4-13)), with dissipation d_k = Im z_k > 0; mistuning of the
+    blade stiffnesses or inertias adds a real diagonal matrix in blade coordinates, which stores but never
+    dissipates energy. The energy balance sum_k d_k |a_k|^2 = Im(conj(a_m) f_m) of the traveling-wave
+    amplitudes a_k under the engine-order force f_m (wave m = -n mod N), with Cauchy-Schwarz over the
+    other waves, bounds every blade's amplitude by
+
+        max_j |alpha_j| <= (1 / d_m) (1 + sqrt(1 + sum_{k != m} d_m / d_k)) / 2,
+
+    i.e. the amplification over the tuned resonant amplitude 1 / d_m by the bracket (M5). With the same
+    damping in every wave (d_k = d_m) it is Whitehead's bound; a forced wave that is the least damped
+    gives less; waves damped less than the forced one (the aerodynamically weakly damped waves near
+    flutter) raise it: the bound depends on the damping of every wave through d_m / d_k. The interblade
+    coupling (aerodynamic and structural) enters through the tuned waves' frequencies: the bound is
+    reached only when the mistuning can mix the waves, i.e. when it is large against the splitting of
+    their frequencies (weak coupling) and small against their spacing from other mode families; strong
+    coupling (widely split waves) leaves the mistuned response near the tuned one whatever the bound.
+
+    Parameters
+    ----------
+    rotor : Rotor or MistuningModel
+        Tuned torsion blades (a :class:`MistuningModel` keeps its coupling and damping model).
+    fit : TransientAero or None
+    u_bar : float
+        Reduced velocity (below flutter).
+    engine_order : int
+    omega : array_like, optional
+        Band for ``band_bound``; default the forced wave's resonance omega_m scaled by (1 +- max_deviation)
+        (+-0 without it) plus four of its decay rates on either side: where a mistuned peak can lie.
+    max_deviation : float, optional
+        Largest blade frequency deviation. Needed when the blades' own dashpots change with their
+        frequencies (structural damping of each blade, ``damping="blade"`` with zeta > 0): the bound then
+        lowers every d_k by the largest loss of dashpot the mistuning can make.
+    rtol : float
+        Relative spread of the dissipations still called uniform.
+
+    Returns
+    -------
+    AmplificationBound
+    """
+    for name, value in (("u_bar", u_bar), ("max_deviation", max_deviation), ("rtol", rtol)):
+        if isinstance(value, (bool, np.bool_)):
+            raise TypeError(f"{name} must be a number; got {value!r}")
+    model = as_model(rotor, fit, through, axis)
+    if model.rotor.n_dof != 1:
+        raise ValueError("martel_bound: torsion blades only (the bound is derived for one degree of freedom per "
+                         "blade); got bending-torsion blades")
+    u = float(check_u_bar(u_bar))
+    n_eo = integer("engine_order", engine_order, minimum=0)
+    rtol = nonnegative_scalar("rtol", rtol, allowed="finite and >= 0 (relative spread of dissipations)")
+    delta = None if max_deviation is None else nonnegative_scalar(
+        "max_deviation", max_deviation, allowed="finite and >= 0 (largest blade frequency deviation, e.g. 0.02)")
+    if delta is not None and delta >= 1:
+        raise ValueError(f"max_deviation must be < 1; got {max_deviation!r}")
+    n = model.n_blades
+    regime = regime_of(model, u, n_eo)
+    m = regime.forced_wave
+    w_m = float(regime.eigenvalues[m].imag)
+    if omega is None:
+        d = 0.0 if delta is None else delta
+        width = 4.0 * max(regime.decay_rate[m], 1e-4)
+        w = np.linspace(max(w_m * (1 - d) - width, 1e-3), w_m * (1 + d) + width, integer("n_omega", n_omega, minimum=3))
+    else:
+        w = real_array("omega", omega, ndim=1, minimum=0.0, strict=True, allowed="finite frequencies > 0")
+    grid = np.concatenate([[w_m], w])
+    g0 = np.repeat(model.tuned_frequencies[None], grid.size, axis=0)
+    z = np.empty((n, grid.size), dtype=complex)
+    for k in range(n):                       # engine order (-k) mod N forces wave k; blade 0 sees force 1
+        z[k] = 1.0 / model.direct_response(g0, u, (-k) % n, grid)[:, 0]
+    diss = z.imag
+    zeta = model.rotor.damping_ratio[0]
+    if zeta > 0 and model.damping == "blade":
+        if delta is None:
+            raise ValueError("martel_bound: the blades' dashpots 2 zeta gamma_j nu_j change with their frequencies "
+                             "(damping='blade', zeta > 0): give max_deviation, or use a MistuningModel with "
+                             "damping='uniform'")
+        c0 = 2 * zeta * model.rotor.frequency_ratio[0] * model.rotor.inertia_ratio[0]
+        loss = c0 * (delta / (1 + delta) if model.through == "inertia" else delta)
+        diss = diss - grid[None, :] * loss
+    d_m = diss[:, 0]
+    whitehead = whitehead_bound(n)
+    if np.any(diss <= 0):
+        return AmplificationBound(n_blades=n, engine_order=n_eo, forced_wave=m, frequency=w_m, dissipation=d_m,
+                                  ratio=d_m[m] / d_m, bound=np.inf, band_bound=np.inf, whitehead=whitehead, omega=w,
+                                  band_amplitude=np.full(w.size, np.inf), tuned_peak=float(np.max(1 / np.abs(z[m, 1:]))), regime="unstable")
+    ratio = d_m[m] / d_m
+    bound = float(_bound_of(ratio))
+    tuned = float(np.max(1.0 / np.abs(z[m, 1:])))
+    band = diss[:, 1:]
+    per_w = _bound_of((band[m][None, :] / band).T) / band[m]          # (n_w,) bound on max_j |alpha_j(w)|
+    spread = d_m.max() / d_m.min() - 1
+    if spread <= rtol:
+        kind = "uniform"
+    elif ratio.max() <= 1 + rtol:
+        kind = "forced least damped"
+    else:
+        kind = "non-uniform"
+    return AmplificationBound(n_blades=n, engine_order=n_eo, forced_wave=m, frequency=w_m, dissipation=d_m,
+                              ratio=ratio, bound=bound, band_bound=float(per_w.max() / tuned), whitehead=whitehead,
+                              omega=w, band_amplitude=per_w, tuned_peak=tuned, regime=kind)
