@@ -232,6 +232,7 @@ class _Spec:
     rotor: Rotor
     route: str
     fit_options: dict
+    fit_axis: float | None
     u_bar_range: tuple
     n_scan: int
     xtol: float
@@ -306,7 +307,12 @@ def _one_geometry(geometry, spec, rest, out, i):
         rotor = _structure_variant(spec.rotor, {**spec.fixed, **values})
         if spec.route == "state-space":
             if eta not in fits:
-                fits[eta] = fit_transient(shared, beta, axis=eta, **spec.fit_options)
+                if spec.fit_axis is None:
+                    fits[eta] = fit_transient(shared, beta, axis=eta, **spec.fit_options)
+                else:                    # one fit per geometry, moved exactly (after (2-33)) to every axis
+                    if "reference" not in fits:
+                        fits["reference"] = fit_transient(shared, beta, axis=spec.fit_axis, **spec.fit_options)
+                    fits[eta] = fits["reference"].transfer_axis(eta)
             fit = fits[eta]
             res = find_flutter(rotor, fit, spec.u_bar_range, n_scan=spec.n_scan, xtol=spec.xtol, warn=False)
             out["fit_error"][i, j] = np.nan if fit.max_error is None else fit.max_error
@@ -541,7 +547,7 @@ def _resolve_executor(executor):
     return executor
 
 
-def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None, u_bar_range=(0.0, 10.0),
+def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None, fit_axis=None, u_bar_range=(0.0, 10.0),
                 u_bar_design=None, n_scan=41, xtol=1e-10, k_range=(0.02, 2.0), n_k=120, executor=None,
                 chunk_size=None, progress=None, max_geometries=MAX_GEOMETRIES, max_points=MAX_POINTS):
     """Flutter speed, frequency, nodal diameter and direction over a grid of design parameters.
@@ -573,6 +579,11 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
     fit_options : dict, optional
         Keywords of :func:`~rotor_ss.fit_transient` (StateSpace route), e.g.
         ``{"method": "least-squares", "lags": 3}``; default its defaults.
+    fit_axis : float, optional
+        StateSpace route: fit each geometry once about this axis and move the fit exactly to every
+        elastic axis of the grid (``TransientAero.transfer_axis``, formulas after (2-33)) instead of
+        fitting at every axis (the default, None). Cheaper by the number of axes; the fit's errors
+        move with it (``fit_error`` is the error about ``fit_axis``).
     u_bar_range : (float, float)
         Speeds searched (the exact route allows u_max = inf).
     u_bar_design : float, optional
@@ -635,8 +646,13 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
         fit_options = {}
     if not isinstance(fit_options, dict):
         raise TypeError(f"fit_options must be a dict of fit_transient keywords; got {fit_options!r}")
-    if route == "exact" and fit_options:
-        raise ValueError("fit_options apply to the StateSpace route only (the exact route fits nothing)")
+    if route == "exact" and (fit_options or fit_axis is not None):
+        raise ValueError("fit_options and fit_axis apply to the StateSpace route only (the exact route fits nothing)")
+    if fit_axis is not None:
+        if isinstance(fit_axis, (bool, np.bool_)):
+            raise TypeError(f"fit_axis must be a number (an elastic axis eta); got {fit_axis!r}")
+        fit_axis = float(real_array("fit_axis", fit_axis, ndim=0,
+                                    allowed="a finite elastic axis eta (fraction of chord aft of the leading edge)"))
     for bad in ("aero", "beta", "axis"):
         if bad in fit_options:
             raise ValueError(f"fit_options may not set {bad!r}: the map gives the aero model, the rotor's angles "
@@ -674,7 +690,8 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
     rest_points = np.array([[axes[n][j] for n, j in zip(rest_names, idx)] for idx in np.ndindex(*rest_shape)],
                            dtype=float).reshape(n_rest, len(rest_names))
     spec = _Spec(factory=factory, aero_names=aero_names, rest_names=rest_names, rest_points=rest_points,
-                 fixed=dict(fixed), rotor=rotor, route=route, fit_options=dict(fit_options), u_bar_range=(lo, hi),
+                 fixed=dict(fixed), rotor=rotor, route=route, fit_options=dict(fit_options), fit_axis=fit_axis,
+                 u_bar_range=(lo, hi),
                  n_scan=n_scan, xtol=xtol, k_range=tuple(k_range), n_k=n_k, u_bar_design=u_bar_design)
     executor = _resolve_executor(executor)
     if chunk_size is None:

@@ -48,6 +48,21 @@ def test_map_is_find_flutter_at_every_grid_point(thesis_map):
     assert (m.nodal_diameter[i], m.direction[i]) == (1, "forward")
 
 
+def test_one_fit_moved_to_every_axis_is_find_flutter_of_the_moved_fit():
+    """fit_axis: each geometry is fitted once (about midchord here) and the fit moved exactly to the other axes
+    (TransientAero.transfer_axis, after (2-33)); every point is find_flutter of that moved fit."""
+    grid = {"gap_chord": 1.0, "stagger_deg": np.array([30.0, 45.0]), "elastic_axis": np.array([0.35, 0.5])}
+    m = rs.flutter_map(ROTOR, grid, fit_options=CHEAP, fit_axis=0.5)
+    for j, st in enumerate(grid["stagger_deg"]):
+        fit = rs.fit_transient(rs.WhiteheadCascade(1.0, st), BETA, axis=0.5, **CHEAP)
+        for i, eta in enumerate(grid["elastic_axis"]):
+            ref = rs.find_flutter(ROTOR, fit.transfer_axis(eta))
+            assert m.u_bar[j, i] == pytest.approx(ref.u_bar, rel=1e-9)
+            assert m.fit_error[j, i] == fit.max_error
+    with pytest.raises(ValueError, match="StateSpace route only"):
+        rs.flutter_map(ROTOR, grid, route="exact", fit_axis=0.5)
+
+
 def test_least_stable_damping_changes_sign_on_the_flutter_boundary(thesis_map):
     """Two formulations of one boundary: the damping ratio of the least-stable mode at the design speed (the
     eigenvalues of the same model at one u_bar) is negative exactly where the crossing search finds flutter below
@@ -338,3 +353,19 @@ def test_map_table_of_the_rotor_file():
             config.parse_case(text, path="r.toml")
     assert "[map]" in config.example_toml()
     config.parse_case(config.example_toml())             # the printed file is valid
+
+
+def test_benchmark_quick_mode_prints_its_result_line():
+    """benchmarks/map.py --quick runs in seconds and ends with the RESULT line of the contract; the map and the loop
+    give the same numbers (same fit, same solver) and two workers the same map."""
+    import pathlib
+    import subprocess
+    script = pathlib.Path(__file__).resolve().parents[1] / "benchmarks" / "map.py"
+    out = subprocess.run([sys.executable, str(script), "--quick"], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    line = out.stdout.strip().splitlines()[-1]
+    assert line.startswith("RESULT ")
+    values = dict(item.split("=") for item in line.split()[1:])
+    for key in ("speedup_batched", "worker_scaling", "max_rel_diff", "speedup_axis_map", "speedup_structural_map"):
+        assert np.isfinite(float(values[key])), key
+    assert float(values["max_rel_diff"]) < 1e-9 and values["identical_two_workers"] == "1"
