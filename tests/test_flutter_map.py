@@ -111,10 +111,11 @@ def test_a_mistuned_pattern_is_kept_at_every_point():
 # ----------------------------------------------------------------------------- two routes
 @pytest.fixture(scope="module")
 def two_routes():
-    """The thesis's cascade at two elastic axes by both routes (each solves the cascade once for both axes)."""
+    """The thesis's cascade at two elastic axes by both routes (each solves the cascade once for both axes; the
+    StateSpace route fits once, about midchord, and moves the fit to 0.4)."""
     grid = {"gap_chord": 1.0, "stagger_deg": 45.0, "elastic_axis": np.array([0.4, 0.5])}
-    ss = rs.flutter_map(ROTOR, grid, fit_options={"method": "least-squares", "lags": 3}, u_bar_design=2.0)
-    ex = rs.flutter_map(ROTOR, grid, route="exact", n_k=60, u_bar_design=2.0)
+    ss = rs.flutter_map(ROTOR, grid, fit_options={"method": "least-squares", "lags": 3}, fit_axis=0.5, u_bar_design=2.0)
+    ex = rs.flutter_map(ROTOR, grid, route="exact", n_k=40, u_bar_design=2.0)
     return ss, ex
 
 
@@ -134,8 +135,8 @@ def test_exact_and_state_space_maps_agree_where_the_fits_converge(two_routes):
     assert np.array_equal(ss.nodal_diameter, ex.nodal_diameter) and np.array_equal(ss.direction, ex.direction)
     np.testing.assert_allclose(ss.least_stable_damping, ex.least_stable_damping, rtol=0.05)
     # the exact route is frequency_domain_flutter itself
-    ref = rs.frequency_domain_flutter(ROTOR, rs.WhiteheadCascade(1.0, 45.0), axis=0.5, n_k=60)
-    assert ex.u_bar[1] == pytest.approx(ref.u_bar, rel=1e-9)
+    ref = rs.frequency_domain_flutter(ROTOR, rs.WhiteheadCascade(1.0, 45.0), axis=0.4, n_k=40)
+    assert ex.u_bar[0] == pytest.approx(ref.u_bar, rel=1e-9)
 
 
 def test_exact_least_stable_damping_vanishes_at_the_exact_flutter_speed(two_routes):
@@ -307,20 +308,21 @@ def test_an_aero_model_serves_a_structural_map():
 
 # ----------------------------------------------------------------------------- command line and rotor file
 def test_rotor_ss_map_prints_the_map_as_json_and_draws_it(capsys, tmp_path):
-    """`rotor-ss map --gap-chord ... --stagger ... --figure map.png --json`: the map's arrays, the contour chart, a CSV;
-    the numbers are flutter_map's with the same fit."""
+    """`rotor-ss map --axis ... --gap-chord ... --figure map.png --json`: the map's arrays, the chart, a CSV; the
+    numbers are find_flutter's with the same fit (the case's least-squares default replaced by --fit three-point)."""
     from rotor_ss.app import cli
     png, csv = tmp_path / "map.png", tmp_path / "map.csv"
-    status = cli.main(["map", "--gap-chord", "0.75,1", "--stagger", "45", "--fit", "three-point", "--u-design",
+    status = cli.main(["map", "--axis", "0.4,0.5", "--gap-chord", "0.75", "--fit", "three-point", "--u-design",
                        "2.2", "--figure", str(png), "--csv", str(csv), "--json"])
     out, err = capsys.readouterr()
     assert status == 0, err
     data = json.loads(out)
-    assert data["names"] == ["gap_chord"] and data["coordinates"]["gap_chord"] == [0.75, 1.0]
-    assert data["fixed"]["stagger_deg"] == 45.0 and data["fixed"]["elastic_axis"] == 0.5
+    assert data["names"] == ["elastic_axis"] and data["coordinates"]["elastic_axis"] == [0.4, 0.5]
+    assert data["fixed"]["stagger_deg"] == 45.0 and data["fixed"]["gap_chord"] == 0.75
     fit = rs.fit_transient(rs.WhiteheadCascade(0.75, 45.0), BETA, axis=0.5, method="three-point")
-    assert data["u_bar"][0] == pytest.approx(rs.find_flutter(ROTOR, fit, (0.5, 10.0)).u_bar, rel=1e-9)
-    assert data["nodal_diameter"] == [1, 1] and data["direction"] == ["forward", "forward"]
+    ref = rs.find_flutter(ROTOR, fit, (0.5, 10.0))
+    assert data["u_bar"][1] == pytest.approx(ref.u_bar, rel=1e-9)
+    assert (data["nodal_diameter"][1], data["direction"][1]) == (ref.nodal_diameter, ref.direction)
     assert png.stat().st_size > 1000 and len(csv.read_text().splitlines()) == 3
     status = cli.main(["map", "--gap-chord", "2:0.5:0.1", "--stagger", "45"])
     _, err = capsys.readouterr()

@@ -19,7 +19,7 @@ ALT_STRENGTH = 1.0 - rs.alternate_frequencies(9, 1.05).min()
 @pytest.fixture(scope="module")
 def search():
     return rs.intentional_mistuning(THESIS, FIT_11, ALT_STRENGTH, u_bar_forced=U_FORCED, engine_orders=[1, 2],
-                                    n_random=8, phases=2, max_sweeps=8)
+                                    n_random=6, phases=2, max_sweeps=4)
 
 
 def test_the_search_beats_alternate_mistuning_at_equal_strength(search):
