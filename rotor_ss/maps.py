@@ -249,24 +249,41 @@ def _least_stable_state_space(rotor, fit, u_design):
 
 
 def _least_stable_exact(rotor, aero, eta, u_design, iterations=60):
-    """min over the traveling waves of Im(gamma) / |gamma| by the p-k iteration on the exact coefficients.
+    """min over the traveling waves and modes of Im(gamma) / |gamma| by the p-k iteration on the exact coefficients.
 
-    Per wave beta_r (tuned torsion blades, motion exp(i gamma tau)):
-    gamma^2 - 2 i zeta gamma_a gamma - gamma_a^2 + (2 u^2 / nu) A_D(k, beta_r) = 0 (thesis (B4)) with
-    k = Re(gamma) / u, iterated to a fixed point; at the flutter point of the k method gamma is real, so the sign
-    of the damping changes where the exact map's flutter speed crosses u_design. nan for mistuned or
-    bending-torsion rotors.
+    Per wave beta_r of a tuned rotor (blade blocks M, C, K of :meth:`Rotor.structural_matrices`, motion
+    exp(i gamma tau)): [-gamma^2 M + i gamma C + K - 2 u^2 A(k, beta_r)] x = 0 (thesis (B4), its bending-torsion
+    form) with k = Re(gamma) / u for each mode, iterated to a fixed point (docs/theory.md (MAP2)); at the flutter
+    point of the k method gamma is real, so the damping changes sign where the exact map's flutter speed crosses
+    u_design. nan for a mistuned rotor (its modes mix the waves).
     """
-    if not rotor.is_tuned or rotor.n_dof != 1:
+    if not rotor.is_tuned:
         return np.nan
-    n = rotor.n_blades
-    nu, ga, zeta = (float(x[0]) for x in (rotor.inertia_ratio, rotor.frequency_ratio, rotor.damping_ratio))
+    n, d = rotor.n_blades, rotor.n_dof
+    M, C, K = (X[0] for X in rotor.structural_matrices())
+    dofs = [1] if d == 1 else [0, 1]
     beta = traveling_wave_angles(n)
-    gamma = np.full(n, ga, dtype=complex)
+    Minv = np.linalg.inv(M)
+    u2 = 2.0 * u_design**2
+
+    def roots(A):
+        """The d physical roots gamma (Re gamma > 0) of each wave, by the companion matrix, (n, d)."""
+        top = np.concatenate([np.zeros((n, d, d)), np.broadcast_to(np.eye(d), (n, d, d))], axis=2)
+        bottom = np.concatenate([-Minv @ (K - u2 * A), np.broadcast_to(-Minv @ C, (n, d, d))], axis=2)
+        lam = np.linalg.eigvals(np.concatenate([top, bottom], axis=1))          # lambda = i gamma
+        gam = -1j * lam
+        order = np.argsort(np.where(gam.real > 0, gam.real, np.inf), axis=1)[:, :d]
+        return np.take_along_axis(gam, order, axis=1)
+
+    gamma = roots(np.zeros((n, d, d), dtype=complex))                           # the structure's own modes
     for _ in range(iterations):
-        k = np.maximum(gamma.real, 1e-6) / u_design
-        A = np.asarray(aero.coefficients(k, beta, axis=eta))[..., 1, 1]
-        new = 1j * zeta * ga + np.sqrt(ga**2 * (1 - zeta**2) - (2 * u_design**2 / nu) * A + 0j)
+        new = np.empty_like(gamma)
+        for i in range(d):                              # each mode at its own k
+            k = np.maximum(gamma[:, i].real, 1e-6) / u_design
+            A = np.asarray(aero.coefficients(k, beta, axis=eta))[:, dofs][:, :, dofs]
+            cand = roots(A)
+            pick = np.argmin(np.abs(cand - gamma[:, i:i + 1]), axis=1)          # the same mode as before
+            new[:, i] = cand[np.arange(n), pick]
         done = np.max(np.abs(new - gamma)) < 1e-12
         gamma = new
         if done:
@@ -378,8 +395,8 @@ class FlutterMap:
     least_stable_damping : ndarray
         Damping ratio of the least-stable mode at ``u_bar_design`` (nan without it): StateSpace
         route, min -Re p / |p| over the eigenvalues of the model (3-32)-(3-34); exact route, min
-        Im gamma / |gamma| over the traveling waves by the p-k iteration on the exact coefficients
-        (tuned torsion rotors; nan otherwise). Without structural damping it is the aerodynamic
+        Im gamma / |gamma| over the traveling waves and modes by the p-k iteration on the exact
+        coefficients (tuned rotors; nan for a mistuned one). Without structural damping it is the aerodynamic
         damping zeta_A of the least-stable wave (thesis Appendix B, (B7)); negative where the row
         flutters at the design speed.
     fit_error : ndarray

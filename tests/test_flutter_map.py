@@ -149,6 +149,13 @@ def test_exact_least_stable_damping_vanishes_at_the_exact_flutter_speed(two_rout
     assert abs(_least_stable_exact(ROTOR, cascade, 0.5, u_f)) < 1e-8
     assert _least_stable_exact(ROTOR, cascade, 0.5, 0.95 * u_f) > 1e-5
     assert _least_stable_exact(ROTOR, cascade, 0.5, 1.05 * u_f) < -1e-5
+    # bending-torsion blades (report 001 (58), x_alpha = 0.1): the 2 x 2 p-k iteration, the same zero
+    bt = rs.Rotor.bending_torsion(5, mass_ratio=300.0, radius_of_gyration=0.5, bending_frequency_ratio=0.5,
+                                  static_unbalance=0.1)
+    u_bt = rs.frequency_domain_flutter(bt, cascade, axis=0.4, n_k=40).u_bar
+    assert abs(_least_stable_exact(bt, cascade, 0.4, u_bt)) < 1e-8
+    assert _least_stable_exact(bt, cascade, 0.4, 0.95 * u_bt) > 1e-4 > -1e-4 > _least_stable_exact(bt, cascade, 0.4,
+                                                                                                1.05 * u_bt)
 
 
 # ----------------------------------------------------------------------------- executors
