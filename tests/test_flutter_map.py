@@ -295,10 +295,21 @@ def test_a_failing_factory_is_named_with_its_geometry():
         rs.flutter_map(ROTOR, grid, aero=broken, fit_options=CHEAP)
     with pytest.raises(TypeError, match="no coefficients"):
         rs.flutter_map(ROTOR, grid, aero=lambda gap_chord, stagger_deg: None)
-    with pytest.raises(ValueError, match="SubsonicCascade|mach"):
-        if hasattr(rs, "SubsonicCascade"):
-            raise ValueError("mach: SubsonicCascade present")       # the Mach axis is tested where it exists
-        rs.flutter_map(ROTOR, {"gap_chord": 1.0, "stagger_deg": 45.0, "elastic_axis": 0.5, "mach": [0.0, 0.5]})
+
+
+def test_a_mach_axis_uses_the_subsonic_cascade_and_mach_zero_is_whitehead():
+    """mach is one more axis of the default factory: M = 0 is Whitehead's cascade (the same numbers as the
+    incompressible map), M > 0 the subsonic cascade (the map equals find_flutter of SubsonicCascade's fit). The
+    compressible row flutters later and in the 2-ND wave at M = 0.3 (the exact route agrees: 2.85, 2 ND)."""
+    grid = {"gap_chord": 1.0, "stagger_deg": 45.0, "elastic_axis": 0.5, "mach": np.array([0.0, 0.3])}
+    m = rs.flutter_map(ROTOR, grid, fit_options=CHEAP)
+    incompressible = rs.flutter_map(ROTOR, {"gap_chord": 1.0, "stagger_deg": np.array([45.0]), "elastic_axis": 0.5},
+                                    fit_options=CHEAP)
+    assert m.u_bar[0] == incompressible.u_bar[0]
+    fit = rs.fit_transient(rs.SubsonicCascade(1.0, 45.0, 0.3), BETA, axis=0.5, **CHEAP)
+    ref = rs.find_flutter(ROTOR, fit)
+    assert m.u_bar[1] == pytest.approx(ref.u_bar, rel=1e-9) and m.nodal_diameter[1] == ref.nodal_diameter == 2
+    assert m.u_bar[1] > m.u_bar[0]
 
 
 def test_an_aero_model_serves_a_structural_map():
