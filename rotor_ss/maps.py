@@ -217,6 +217,7 @@ def _structure_variant(rotor, values):
 
 
 _EXACT_TAKES_AXIS = "axis" in inspect.signature(frequency_domain_flutter).parameters
+_ROTOR_HAS_AXIS = "elastic_axis" in {f.name for f in dataclasses.fields(Rotor)}
 _FIND_TAKES_AXIS = "axis" in inspect.signature(find_flutter).parameters
 
 
@@ -322,6 +323,8 @@ def _one_geometry(geometry, spec, rest, out, i):
     for j, values in enumerate(rest):
         eta = values.get("elastic_axis", spec.fixed.get("elastic_axis"))
         rotor = _structure_variant(spec.rotor, {**spec.fixed, **values})
+        if _ROTOR_HAS_AXIS:                       # the rotor owns the axis: the grid's, so no fit is moved away
+            rotor = dataclasses.replace(rotor, elastic_axis=eta)
         if spec.route == "state-space":
             if eta not in fits:
                 if spec.fit_axis is None:
@@ -339,8 +342,7 @@ def _one_geometry(geometry, spec, rest, out, i):
                 out["least_stable_damping"][i, j] = _least_stable_state_space(rotor, fit, spec.u_bar_design)
         else:
             extra = {"axis": eta} if _EXACT_TAKES_AXIS else {}
-            target = rotor if _EXACT_TAKES_AXIS else dataclasses.replace(rotor, elastic_axis=eta)
-            res = frequency_domain_flutter(target, shared, u_bar_range=spec.u_bar_range, k_range=spec.k_range,
+            res = frequency_domain_flutter(rotor, shared, u_bar_range=spec.u_bar_range, k_range=spec.k_range,
                                            n_k=spec.n_k, xtol=min(spec.xtol, 1e-12), **extra)
             if spec.u_bar_design is not None:
                 out["least_stable_damping"][i, j] = _least_stable_exact(rotor, shared, eta, spec.u_bar_design)
@@ -612,6 +614,9 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
         :func:`~rotor_ss.frequency_domain_flutter`'s k grid (exact route).
     executor : concurrent.futures.Executor or dask.distributed.Client, optional
         Runs the geometries in chunks (a process pool, or a dask client); default in this process.
+        Worker processes inherit the BLAS threads of this one: with as many workers as cores, set
+        ``OPENBLAS_NUM_THREADS=1`` (or the MKL / OMP equivalent) before numpy loads, or the threads
+        oversubscribe the cores (dask's workers do this themselves).
     chunk_size : int, optional
         Geometries per chunk (default 1 with an executor, all at once without).
     progress : None, bool or callable
