@@ -389,3 +389,23 @@ def test_benchmark_quick_mode_prints_its_result_line():
     for key in ("speedup_batched", "worker_scaling", "max_rel_diff", "speedup_axis_map", "speedup_structural_map"):
         assert np.isfinite(float(values[key])), key
     assert float(values["max_rel_diff"]) < 1e-9 and values["identical_two_workers"] == "1"
+
+
+def test_ranges_hold_start_and_stop_and_step_property():
+    """parse_range('start:stop:step'): strictly increasing, starts at start, ends at stop when stop is on the grid
+    (within rounding) and never beyond it, equal steps; the grid check of flutter_map accepts every such axis."""
+    from hypothesis import given, settings, strategies as st
+    from rotor_ss.app.config import parse_range
+    from rotor_ss.maps import _grid_values
+
+    @settings(max_examples=60, deadline=None)
+    @given(st.floats(0.05, 5.0), st.integers(0, 40), st.floats(0.01, 1.0))
+    def check(start, count, step):
+        start, step = round(start, 3), round(step, 3)
+        stop = round(start + count * step, 6)
+        v = parse_range(f"{start}:{stop}:{step}", "x")
+        assert v[0] == pytest.approx(start) and v.size == count + 1
+        assert v[-1] == pytest.approx(stop, rel=1e-9) and v[-1] <= stop * (1 + 1e-12)
+        np.testing.assert_allclose(np.diff(v), step, rtol=1e-6) if v.size > 1 else None
+        assert np.array_equal(_grid_values("gap_chord", v), v)
+    check()
