@@ -191,6 +191,9 @@ class AmplificationBound:
         amplitude is 1 / d_m.
     ratio : ndarray (N,)
         d_m / d_k (1 for the forced wave).
+    wave_frequency : ndarray (N,)
+        Tuned frequency Im p_k of each wave: their splitting |omega_k - omega_m| is the interblade coupling's
+        part; mistuning of relative size delta mixes the waves within about 2 delta omega_m of the forced one.
     bound : float
         (1 + sqrt(1 + sum_{k != m} d_m / d_k)) / 2 (docs/theory.md (M5)), the largest amplification any
         conservative mistuning can give near the tuned resonance; Whitehead's (1 + sqrt N) / 2 when
@@ -219,6 +222,7 @@ class AmplificationBound:
     frequency: float
     dissipation: np.ndarray
     ratio: np.ndarray
+    wave_frequency: np.ndarray
     bound: float
     band_bound: float
     whitehead: float
@@ -333,7 +337,7 @@ def martel_bound(rotor, fit, u_bar, engine_order, *, through="inertia", axis=Non
     whitehead = whitehead_bound(n)
     if np.any(diss <= 0):
         return AmplificationBound(n_blades=n, engine_order=n_eo, forced_wave=m, frequency=w_m, dissipation=d_m,
-                                  ratio=d_m[m] / d_m, bound=np.inf, band_bound=np.inf, whitehead=whitehead, omega=w,
+                                  ratio=d_m[m] / d_m, wave_frequency=regime.eigenvalues.imag, bound=np.inf, band_bound=np.inf, whitehead=whitehead, omega=w,
                                   band_amplitude=np.full(w.size, np.inf), tuned_peak=float(np.max(1 / np.abs(z[m, 1:]))), regime="unstable")
     ratio = d_m[m] / d_m
     bound = float(_bound_of(ratio))
@@ -348,5 +352,5 @@ def martel_bound(rotor, fit, u_bar, engine_order, *, through="inertia", axis=Non
     else:
         kind = "non-uniform"
     return AmplificationBound(n_blades=n, engine_order=n_eo, forced_wave=m, frequency=w_m, dissipation=d_m,
-                              ratio=ratio, bound=bound, band_bound=float(per_w.max() / tuned), whitehead=whitehead,
+                              ratio=ratio, wave_frequency=regime.eigenvalues.imag, bound=bound, band_bound=float(per_w.max() / tuned), whitehead=whitehead,
                               omega=w, band_amplitude=per_w, tuned_peak=tuned, regime=kind)
