@@ -958,11 +958,13 @@ def flutter_map_plot(fmap, field="u_bar", ax=None, title=None, select=None, anno
             if u.count() and u.min() < fmap.u_bar_design < u.max():
                 a.contour(X, Y, u, levels=[fmap.u_bar_design], colors="k", linewidths=2.0)
         if annotate and x.size * y.size <= 900:
+            from matplotlib import patheffects
+            halo = [patheffects.withStroke(linewidth=1.5, foreground="w")]
             for i, xi in enumerate(x):
                 for j, yj in enumerate(y):
                     if nd[i, j] >= 0:
                         a.text(xi, yj, f"{nd[i, j]}{direction[i, j][:1].upper()}", fontsize=6, ha="center",
-                               va="center", color="w")
+                               va="center", color="k", path_effects=halo, clip_on=True)
         a.set_xlabel(_MAP_LABELS.get(free[0], free[0]))
         a.set_ylabel(_MAP_LABELS.get(free[1], free[1]))
     boundary = ("; black line: flutter boundary u_bar = " f"{fmap.u_bar_design:g}" if fmap.u_bar_design is not None
