@@ -17,7 +17,10 @@ a few hundredths of that. So the grid is split into geometries (the aerodynamic 
   every elastic axis of the grid (thesis, formulas after (2-33); ``rotor_ss.transfer_axis``): an
   axis grid costs no further cascade solution, and the fits at each axis are the fits
   ``fit_transient(aero, beta, axis=eta)`` would make, number for number;
-* the structural parameters (inertia ratio, frequency ratio, damping) reuse the geometry's fit;
+* the structural parameters (inertia ratio, frequency ratio, damping) reuse the geometry's fit, and
+  all the rotors of one fit go through the crossing kernel of ``find_flutter`` together (their state
+  matrices stacked, one batched eigenvalue problem per block of rotors; a tuned rotor's matrix is
+  block diagonal in its nodal diameters, (3-15)-(3-21), and is solved block by block);
 * independent geometries run in chunks on an executor: ``concurrent.futures`` locally, or
   ``dask.distributed`` (a ``Client`` or its ``get_executor()``), with a progress bar. Every
   number depends only on its own geometry, so the map is the same whatever executor, chunk
@@ -34,21 +37,21 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import dataclasses
-import inspect
 import io
 import json
 import math
-import types
 import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
 from ._chunks import run_chunks
-from ._validate import aero_model, check_rotor, integer, positive_scalar, real_array
+from ._frozen import ReadOnly
+from ._validate import aero_model, check_rotor, check_u_bar_range, integer, k_grid, positive_scalar, real_array
 from ._warnings import RotorSSWarning
 from .aero.notation import transfer_axis
-from .flutter import find_flutter, frequency_domain_flutter
+from ._crossings import round_off, scan_crossings
+from .flutter import flutter_mode, frequency_domain_flutter
 from .model import cascade_matrices
 from .multiblade import interblade_phase_angles, traveling_wave_angles
 from .rotor import Rotor
@@ -216,9 +219,6 @@ def _structure_variant(rotor, values):
     return dataclasses.replace(rotor, **changes) if changes else rotor
 
 
-_EXACT_TAKES_AXIS = "axis" in inspect.signature(frequency_domain_flutter).parameters
-_ROTOR_HAS_AXIS = "elastic_axis" in {f.name for f in dataclasses.fields(Rotor)}
-_FIND_TAKES_AXIS = "axis" in inspect.signature(find_flutter).parameters
 
 
 @dataclass(frozen=True)
@@ -237,16 +237,8 @@ class _Spec:
     u_bar_range: tuple
     n_scan: int
     xtol: float
-    k_range: tuple
-    n_k: int
+    k: np.ndarray | None
     u_bar_design: float | None
-
-
-def _least_stable_state_space(rotor, fit, u_design):
-    """min over the modes of -Re p / |p| of the blade-row model at u_design (thesis (3-32)-(3-34), Appendix B)."""
-    lam = cascade_matrices(rotor, fit).eigenvalues(np.array([u_design]))[0]
-    lam = lam[np.abs(lam) > 1e-12]
-    return float(np.min(-lam.real / np.abs(lam)))
 
 
 def _least_stable_exact(rotor, aero, eta, u_design, iterations=60):
@@ -292,6 +284,84 @@ def _least_stable_exact(rotor, aero, eta, u_design, iterations=60):
     return float(np.min(gamma.imag / np.abs(gamma)))
 
 
+_BLOCK = 32          # rotors per batched crossing search (keeps the stacked state matrices near 20 MB for N = 9)
+
+
+def _eigenvalues(cm, u, structure, groups):
+    """All eigenvalues of the stacked state matrices (3-32)-(3-34); block by block for tuned rotors.
+
+    A tuned rotor's state matrix is block diagonal in its nodal diameters (thesis (3-15)-(3-21),
+    ``CascadeMatrices.nodal_diameter_states``): the eigenvalues of the blocks are the eigenvalues of the
+    matrix, at a twentieth of the work for N = 9. Blocks of one size are solved in one batched call.
+    """
+    A = cm.state_matrix(u, structure=structure)
+    if groups is None:
+        return np.linalg.eigvals(A)
+    parts = [np.linalg.eigvals(A[..., idx[:, :, None], idx[:, None, :]]).reshape(A.shape[:-2] + (-1,))
+             for idx in groups]
+    return np.concatenate(parts, axis=-1)
+
+
+def _crossings(cm, grid, structure, xtol, tuned):
+    """The crossing kernel (docs/theory.md (K1)) on the eigenvalues of many rotors sharing one fit.
+
+    As :func:`rotor_ss.flutter.state_space_crossings` (growth Re p above the round-off level, one member
+    of each complex pair kept), with the eigenvalues of tuned rotors computed nodal diameter by nodal
+    diameter (:func:`_eigenvalues`).
+    """
+    groups = None
+    if tuned:
+        by_size = {}
+        for idx in cm.nodal_diameter_states().values():
+            by_size.setdefault(idx.size, []).append(idx)
+        groups = [np.stack(v) for v in by_size.values()]
+    Ms, Cs, Ks = structure
+    lam = _eigenvalues(cm, grid[None, :], (Ms[:, None], Cs[:, None], Ks[:, None]), groups)
+
+    def evaluate(u, case):
+        return _eigenvalues(cm, u, (Ms[case], Cs[case], Ks[case]), groups)
+
+    def growth(v, u):
+        return v.real - round_off(v)
+
+    scan = scan_crossings(grid, lam, evaluate, growth, xtol=xtol)
+    cr = scan["crossings"]
+    keep = cr["value"].imag >= -1e-9 * np.maximum(1.0, np.abs(cr["value"]))
+    scan["crossings"] = {key: value[keep] for key, value in cr.items()}
+    scan["unstable_at_start"] = scan["unstable_at_start"] & (scan["branches"][:, 0].imag >= -1e-9)
+    return scan
+
+
+def _state_space_points(rotors, fit, spec):
+    """find_flutter of every rotor with one fit, batched: the crossing kernel on the stacked models.
+
+    The rule and the numbers of :func:`~rotor_ss.find_flutter`: the same scan grid, the crossing kernel of
+    docs/theory.md (K1) on the eigenvalues of (3-32)-(3-34), the lowest onset, its mode by
+    :func:`~rotor_ss.flutter_mode`; the structures of many rotors in one stack
+    (``CascadeMatrices.structure_of``, one batched eigenvalue problem per block of rotors), tuned rotors
+    solved nodal diameter by nodal diameter. Returns, per rotor, (FlutterResult or None, kind,
+    unstable_at_start).
+    """
+    lo, hi = spec.u_bar_range
+    grid = np.linspace(max(lo, 1e-3 * hi), hi, spec.n_scan)
+    cm = cascade_matrices(rotors[0], fit)
+    out = []
+    for s in range(0, len(rotors), _BLOCK):
+        block = rotors[s:s + _BLOCK]
+        scan = _crossings(cm, grid, cm.structure_of(block), spec.xtol, all(r.is_tuned for r in block))
+        cr = scan["crossings"]
+        for c, rotor in enumerate(block):
+            start = bool(scan["unstable_at_start"][c].any())
+            onsets = np.flatnonzero((cr["case"] == c) & cr["onset"])
+            if not onsets.size:
+                out.append((None, "unstable" if start else "stable", start))
+                continue
+            i = onsets[np.argmin(cr["x"][onsets])]
+            res = flutter_mode(cascade_matrices(rotor, fit), float(cr["x"][i]), eigenvalue=cr["value"][i])
+            out.append((res, res.kind, start))
+    return out
+
+
 def _geometry_chunk(items, spec):
     """Flutter points of a chunk of geometries: for each, every point of the rest of the grid."""
     n_geo, n_rest = len(items), spec.rest_points.shape[0]
@@ -319,36 +389,48 @@ def _one_geometry(geometry, spec, rest, out, i):
     kwargs.update({name: spec.fixed[name] for name in _AERO if name in spec.fixed})
     shared = _SharedCoefficients(_make_aero(spec.factory, kwargs))
     beta = interblade_phase_angles(spec.rotor.n_blades)
-    fits = {}
-    for j, values in enumerate(rest):
+    etas, rotors = [], []
+    for values in rest:
         eta = values.get("elastic_axis", spec.fixed.get("elastic_axis"))
-        rotor = _structure_variant(spec.rotor, {**spec.fixed, **values})
-        if _ROTOR_HAS_AXIS:                       # the rotor owns the axis: the grid's, so no fit is moved away
-            rotor = dataclasses.replace(rotor, elastic_axis=eta)
-        if spec.route == "state-space":
-            if eta not in fits:
-                if spec.fit_axis is None:
-                    fits[eta] = fit_transient(shared, beta, axis=eta, **spec.fit_options)
-                else:                    # one fit per geometry, moved exactly (after (2-33)) to every axis
-                    if "reference" not in fits:
-                        fits["reference"] = fit_transient(shared, beta, axis=spec.fit_axis, **spec.fit_options)
-                    fits[eta] = fits["reference"].transfer_axis(eta)
-            fit = fits[eta]
-            res = find_flutter(rotor, fit, spec.u_bar_range, n_scan=spec.n_scan, xtol=spec.xtol, warn=False)
-            out["fit_error"][i, j] = np.nan if fit.max_error is None else fit.max_error
+        etas.append(eta)
+        rotors.append(dataclasses.replace(_structure_variant(spec.rotor, {**spec.fixed, **values}), elastic_axis=eta))
+    results = [None] * len(rest)
+    if spec.route == "state-space":
+        reference = None
+        for eta in dict.fromkeys(etas):                  # the axes of the grid, in order
+            if spec.fit_axis is None:
+                fit = fit_transient(shared, beta, axis=eta, **spec.fit_options)
+            else:                        # one fit per geometry, moved exactly (after (2-33)) to every axis
+                if reference is None:
+                    reference = fit_transient(shared, beta, axis=spec.fit_axis, **spec.fit_options)
+                fit = reference.transfer_axis(eta)
+            idx = [j for j, e in enumerate(etas) if e == eta]
+            points = _state_space_points([rotors[j] for j in idx], fit, spec)
             lo, hi = fit.k_range
-            out["outside_fit"][i, j] = bool(res.found and not (lo - 1e-9 <= res.k <= hi * (1 + 1e-9) + 1e-9))
+            damping = None
             if spec.u_bar_design is not None:
-                out["least_stable_damping"][i, j] = _least_stable_state_space(rotor, fit, spec.u_bar_design)
-        else:
-            extra = {"axis": eta} if _EXACT_TAKES_AXIS else {}
-            res = frequency_domain_flutter(rotor, shared, u_bar_range=spec.u_bar_range, k_range=spec.k_range,
-                                           n_k=spec.n_k, xtol=min(spec.xtol, 1e-12), **extra)
+                cm = cascade_matrices(rotors[idx[0]], fit)
+                lam = cm.eigenvalues(spec.u_bar_design, structure=cm.structure_of([rotors[j] for j in idx]))
+                lam = np.where(np.abs(lam) > 1e-12, lam, np.nan)
+                damping = np.nanmin(-lam.real / np.abs(lam), axis=-1)
+            for c, j in enumerate(idx):
+                results[j] = points[c]
+                out["fit_error"][i, j] = np.nan if fit.max_error is None else fit.max_error
+                res = points[c][0]
+                out["outside_fit"][i, j] = bool(res is not None and not (lo - 1e-9 <= res.k <= hi * (1 + 1e-9) + 1e-9))
+                if damping is not None:
+                    out["least_stable_damping"][i, j] = damping[c]
+    else:
+        for j, rotor in enumerate(rotors):
+            res = frequency_domain_flutter(rotor, shared, u_bar_range=spec.u_bar_range, k=spec.k,
+                                           xtol=min(spec.xtol, 1e-12))
+            results[j] = (res if res.found else None, res.kind, bool(res.unstable_at_start))
             if spec.u_bar_design is not None:
-                out["least_stable_damping"][i, j] = _least_stable_exact(rotor, shared, eta, spec.u_bar_design)
-        out["kind"][i, j] = int(np.flatnonzero(_KINDS == res.kind)[0])
-        out["unstable_at_start"][i, j] = bool(getattr(res, "unstable_at_start", res.kind == "unstable"))
-        if res.found:
+                out["least_stable_damping"][i, j] = _least_stable_exact(rotor, shared, etas[j], spec.u_bar_design)
+    for j, (res, kind, start) in enumerate(results):
+        out["kind"][i, j] = int(np.flatnonzero(_KINDS == kind)[0])
+        out["unstable_at_start"][i, j] = start
+        if res is not None:
             out["u_bar"][i, j], out["k"][i, j], out["frequency"][i, j] = res.u_bar, res.k, res.frequency
             if res.nodal_diameter is not None:
                 out["nodal_diameter"][i, j] = res.nodal_diameter
@@ -358,9 +440,7 @@ def _one_geometry(geometry, spec, rest, out, i):
 
 # ---------------------------------------------------------------------- result
 def _frozen(arr):
-    arr = np.array(arr, copy=True)
-    arr.setflags(write=False)
-    return arr
+    return np.array(arr, copy=True)                # a copy; FlutterMap (ReadOnly) makes it read-only
 
 
 _FIELDS = ("kind", "u_bar", "k", "frequency", "nodal_diameter", "direction", "interblade_phase",
@@ -368,7 +448,7 @@ _FIELDS = ("kind", "u_bar", "k", "frequency", "nodal_diameter", "direction", "in
 
 
 @dataclass(frozen=True, eq=False)
-class FlutterMap:
+class FlutterMap(ReadOnly):
     """Flutter points over a grid of design parameters (:func:`flutter_map`).
 
     Every array has the grid's shape, one axis per entry of :attr:`names`, in that order
@@ -419,8 +499,8 @@ class FlutterMap:
     """
 
     names: tuple
-    coordinates: types.MappingProxyType
-    fixed: types.MappingProxyType
+    coordinates: dict
+    fixed: dict
     kind: np.ndarray
     u_bar: np.ndarray
     k: np.ndarray
@@ -549,15 +629,6 @@ class FlutterMap:
 
 
 # ---------------------------------------------------------------------- entry point
-def _u_range(u_bar_range, route):
-    infinite = route == "exact"
-    rng = real_array("u_bar_range", u_bar_range, minimum=0.0, ndim=1, finite=not infinite,
-                     allowed="(u_min, u_max), reduced velocities >= 0" + (" (u_max may be inf)" if infinite else ""))
-    if rng.size != 2 or not np.isfinite(rng[0]) or not rng[1] > rng[0]:
-        raise ValueError(f"u_bar_range must be (u_min, u_max) with u_max > u_min >= 0; got {u_bar_range!r}")
-    return float(rng[0]), float(rng[1])
-
-
 def _resolve_executor(executor):
     if executor is None or isinstance(executor, cf.Executor):
         return executor
@@ -567,7 +638,7 @@ def _resolve_executor(executor):
 
 
 def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None, fit_axis=None, u_bar_range=(0.0, 10.0),
-                u_bar_design=None, n_scan=41, xtol=1e-10, k_range=(0.02, 2.0), n_k=120, executor=None,
+                u_bar_design=None, n_scan=41, xtol=1e-10, k=None, executor=None,
                 chunk_size=None, progress=None, max_geometries=MAX_GEOMETRIES, max_points=MAX_POINTS):
     """Flutter speed, frequency, nodal diameter and direction over a grid of design parameters.
 
@@ -610,8 +681,8 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
         damping there and :attr:`FlutterMap.margin`.
     n_scan, xtol
         :func:`~rotor_ss.find_flutter`'s scan points and tolerance on u_bar.
-    k_range, n_k
-        :func:`~rotor_ss.frequency_domain_flutter`'s k grid (exact route).
+    k : array_like, optional
+        :func:`~rotor_ss.frequency_domain_flutter`'s k grid (exact route; default its own).
     executor : concurrent.futures.Executor or dask.distributed.Client, optional
         Runs the geometries in chunks (a process pool, or a dask client); default in this process.
         Worker processes inherit the BLAS threads of this one: with as many workers as cores, set
@@ -679,7 +750,7 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
         if bad in fit_options:
             raise ValueError(f"fit_options may not set {bad!r}: the map gives the aero model, the rotor's angles "
                              "and the grid's elastic axis")
-    lo, hi = _u_range(u_bar_range, route)
+    lo, hi = check_u_bar_range(u_bar_range, infinite_max=route == "exact")
     for name, value in (("u_bar_design", u_bar_design), ("xtol", xtol)):
         if isinstance(value, (bool, np.bool_)):
             raise TypeError(f"{name} must be a number; got {value!r}")
@@ -688,7 +759,8 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
                                        allowed="finite and > 0 (design reduced velocity U / (omega_0 b))")
     n_scan = integer("n_scan", n_scan, minimum=3)
     xtol = positive_scalar("xtol", xtol)
-    n_k = integer("n_k", n_k, minimum=4)
+    if k is not None:
+        k = k_grid(k)
     max_geometries = integer("max_geometries", max_geometries, minimum=1)
     max_points = integer("max_points", max_points, minimum=1)
 
@@ -714,7 +786,7 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
     spec = _Spec(factory=factory, aero_names=aero_names, rest_names=rest_names, rest_points=rest_points,
                  fixed=dict(fixed), rotor=rotor, route=route, fit_options=dict(fit_options), fit_axis=fit_axis,
                  u_bar_range=(lo, hi),
-                 n_scan=n_scan, xtol=xtol, k_range=tuple(k_range), n_k=n_k, u_bar_design=u_bar_design)
+                 n_scan=n_scan, xtol=xtol, k=k, u_bar_design=u_bar_design)
     executor = _resolve_executor(executor)
     if chunk_size is None:
         chunk_size = 1 if executor is not None else n_geo
@@ -734,8 +806,8 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
             counts[text] = counts.get(text, 0) + 1
     notes = tuple(f"{text} ({c} of {n_geo} geometries)" for text, c in sorted(counts.items()))
     result = FlutterMap(
-        names=names, coordinates=types.MappingProxyType({n: _frozen(axes[n]) for n in names}),
-        fixed=types.MappingProxyType(dict(fixed)), kind=shaped(_KINDS[out["kind"]]), u_bar=shaped(out["u_bar"]),
+        names=names, coordinates={n: _frozen(axes[n]) for n in names},
+        fixed=dict(fixed), kind=shaped(_KINDS[out["kind"]]), u_bar=shaped(out["u_bar"]),
         k=shaped(out["k"]), frequency=shaped(out["frequency"]), nodal_diameter=shaped(out["nodal_diameter"]),
         direction=shaped(_DIRECTIONS[out["direction"]]), interblade_phase=shaped(out["interblade_phase"]),
         least_stable_damping=shaped(out["least_stable_damping"]), fit_error=shaped(out["fit_error"]),

@@ -1,5 +1,7 @@
 """The small API contract of shared/DESIGN.md, called exactly as it is written there."""
 
+import pathlib
+
 import control
 import numpy as np
 import pytest
@@ -43,6 +45,21 @@ def test_fit_transient_shapes(cas, method, options):
     assert A_plus.shape == A_minus.shape == (n, 3, 2, 2)
 
 
+def test_fit_transient_defaults_to_the_converged_least_squares_fit(cas, fit):
+    """fit_transient(aero, beta, axis=...) with no method is the least-squares fit with 3 lags over 0 <= k <= 1
+    (the thesis's three-point rule only by name); its options are keywords of the signature."""
+    import inspect
+    default = rs.fit_transient(cas, N9[:5], axis=0.5)
+    assert default.method == "least-squares" and default.n_lag == 3 and default.k_range == (0.0, 1.0)
+    assert default.max_error < 1e-3
+    params = inspect.signature(rs.fit_transient).parameters
+    assert params["method"].default == "least-squares"
+    assert not any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params.values())
+    for name in ("lags", "k_max", "k_points", "g0", "b2_from", "weights", "C"):
+        assert name in params and params[name].kind is inspect.Parameter.KEYWORD_ONLY, name
+        assert f"    {name} :" in rs.fit_transient.__doc__ or f", {name}" in rs.fit_transient.__doc__, name
+
+
 def test_fit_of_all_rotor_angles_keeps_their_number(cas):
     fit = rs.fit_transient(cas, N9, axis=0.5, method="three-point")
     assert fit.n_beta == 9 and fit.B2.shape == (9, 2, 2)
@@ -79,11 +96,57 @@ def test_aerodynamic_damping(cas):
     assert np.isclose(z_b, -l_h.imag / (2 * 50.0))                       # report 001 (49)
 
 
-def test_benchmark_contract_names():
-    """Every benchmark script ends by printing RESULT name=value (checked by reading the source)."""
-    import pathlib
-    for script in sorted((pathlib.Path(__file__).resolve().parents[1] / "benchmarks").glob("[!_]*.py")):
-        assert "RESULT " in script.read_text(), script.name
+#: The RESULT names shared/DESIGN.md promises per benchmark, and the accuracy figures that must hold.
+BENCHMARK_RESULTS = {"aero.py": ("seconds_per_point", "max_error"),
+                     "mistuning.py": ("speedup", "floor_ratio", "max_rel_diff"),
+                     "tuned.py": ("speedup", "max_abs_diff"),
+                     "fits.py": ("three_point_max_error", "lsq3_max_error", "ratio"),
+                     "map.py": ("speedup_batched", "worker_scaling", "max_rel_diff")}
+BENCHMARK_LIMITS = {"max_rel_diff": 1e-9, "max_abs_diff": 1e-9, "lsq3_max_error": 1e-3}
+BENCHMARKS = pathlib.Path(__file__).resolve().parents[1] / "benchmarks"
+SCRIPTS = sorted(p.name for p in BENCHMARKS.glob("[!_]*.py"))
+
+
+@pytest.fixture(scope="module")
+def benchmark_runs():
+    """Every benchmark with a --quick mode started at once (they run side by side)."""
+    import os
+    import subprocess
+    import sys
+    env = dict(os.environ, ROTOR_SS_PROGRESS="0", OPENBLAS_NUM_THREADS="1")
+    runs = {name: subprocess.Popen([sys.executable, name, "--quick"], cwd=BENCHMARKS, env=env,
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            for name in SCRIPTS if "--quick" in (BENCHMARKS / name).read_text()}
+    yield runs
+    for proc in runs.values():
+        if proc.poll() is None:
+            proc.kill()
+
+
+@pytest.mark.parametrize("name", SCRIPTS)
+def test_benchmarks_run_and_print_their_result_line(benchmark_runs, name):
+    """Every benchmark script runs (its --quick mode: seconds) and ends with one line RESULT name=value ...
+    holding the names shared/DESIGN.md promises; the agreement figures it reports hold (batched against
+    one-at-a-time results to 1e-9; the 3-lag fit's error below 1e-3 and 3 times below the three-point
+    fit's). Timings of the quick mode mean little and are not judged. A script without a quick mode is
+    skipped, saying so (benchmarks/aero.py and gust.py belong to other owners)."""
+    assert {"fits.py", "mistuning.py", "tuned.py"} <= set(benchmark_runs)
+    if name not in benchmark_runs:
+        pytest.skip(f"benchmarks/{name} has no --quick mode yet")
+    proc = benchmark_runs[name]
+    out, err = proc.communicate(timeout=300)
+    assert proc.returncode == 0, (name, err[-2000:])
+    last = out.strip().splitlines()[-1]
+    assert last.startswith("RESULT "), (name, last)
+    values = dict(item.split("=", 1) for item in last.split()[1:])
+    for key in BENCHMARK_RESULTS.get(name, ()):
+        assert key in values, (name, key)
+        float(values[key])
+    for key, limit in BENCHMARK_LIMITS.items():
+        if key in values:
+            assert float(values[key]) <= limit, (name, key, values[key])
+    if name == "fits.py":
+        assert float(values["ratio"]) >= 3
 
 
 def test_engine_order_response_and_impulse_response(fit):

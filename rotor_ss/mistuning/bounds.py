@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._frozen import ReadOnly
 from .._validate import check_u_bar, integer, nonnegative_scalar
 from .._validate import real_array
 from ..multiblade import traveling_wave_basis
@@ -49,7 +50,7 @@ def whitehead_bound(n_blades):
 
 # ---------------------------------------------------------- damping regime
 @dataclass(frozen=True, eq=False)
-class DampingRegime:
+class DampingRegime(ReadOnly):
     """Modal damping of the tuned rotor's traveling waves and which side of Whitehead's assumption it is on.
 
     Attributes
@@ -145,7 +146,7 @@ def regime_of(model, u_bar, engine_order, rtol=0.02):
                          decay_rate=sigma, spread=spread, regime=regime, bound=bound, energy_bound=energy)
 
 
-def damping_regime(rotor, fit, u_bar, engine_order, *, through="inertia", axis=None, rtol=0.02):
+def damping_regime(rotor, fit, u_bar, engine_order, *, through="inertia", rtol=0.02):
     """Which damping regime a tuned rotor is in for an engine-order forcing (Whitehead vs Martel & Sanchez-Alvarez).
 
     Compares the decay rates -Re p of the tuned rotor's traveling waves
@@ -167,7 +168,7 @@ def damping_regime(rotor, fit, u_bar, engine_order, *, through="inertia", axis=N
     -------
     DampingRegime
     """
-    model = as_model(rotor, fit, through, axis)
+    model = as_model(rotor, fit, through)
     rtol = nonnegative_scalar("rtol", rtol, allowed="finite and >= 0 (relative spread of decay rates)")
     return regime_of(model, float(check_u_bar(u_bar)), engine_order, rtol)
 
@@ -176,7 +177,7 @@ def damping_regime(rotor, fit, u_bar, engine_order, *, through="inertia", axis=N
 __all__ += ["AmplificationBound", "martel_bound"]
 
 @dataclass(frozen=True, eq=False)
-class AmplificationBound:
+class AmplificationBound(ReadOnly):
     """Whitehead's bound and its refinement for non-uniform (aerodynamic) damping (:func:`martel_bound`).
 
     Attributes
@@ -246,7 +247,7 @@ def _bound_of(ratios):
     return 0.5 * (1.0 + np.sqrt(1.0 + ratios.sum(axis=-1) - 1.0))
 
 
-def martel_bound(rotor, fit, u_bar, engine_order, *, through="inertia", axis=None, omega=None, max_deviation=None,
+def martel_bound(rotor, fit, u_bar, engine_order, *, through="inertia", omega=None, max_deviation=None,
                  n_omega=400, rtol=0.02):
     """Largest mistuned forced-response amplification with non-uniform modal damping (Martel & Sanchez-Alvarez).
 
@@ -297,7 +298,7 @@ def martel_bound(rotor, fit, u_bar, engine_order, *, through="inertia", axis=Non
     for name, value in (("u_bar", u_bar), ("max_deviation", max_deviation), ("rtol", rtol)):
         if isinstance(value, (bool, np.bool_)):
             raise TypeError(f"{name} must be a number; got {value!r}")
-    model = as_model(rotor, fit, through, axis)
+    model = as_model(rotor, fit, through)
     if model.rotor.n_dof != 1:
         raise ValueError("martel_bound: torsion blades only (the bound is derived for one degree of freedom per "
                          "blade); got bending-torsion blades")

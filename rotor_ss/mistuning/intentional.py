@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._frozen import ReadOnly
 from .._validate import check_u_bar, choice, integer, positive_scalar, real_array
 from .bounds import whitehead_bound
 from .flutter import flutter_sweep
@@ -125,7 +126,7 @@ def mistuning_patterns(n_blades, strength, families=_FAMILIES, *, harmonics=None
 
 
 @dataclass(frozen=True, eq=False)
-class IntentionalMistuning:
+class IntentionalMistuning(ReadOnly):
     """Every mistuning pattern an :func:`intentional_mistuning` search evaluated, and the choice.
 
     Attributes
@@ -223,7 +224,7 @@ def _pareto(margin, amplification):
 
 def intentional_mistuning(rotor, fit, strength, *, u_bar_forced, engine_orders, amplification_cap=None,
                           families=_FAMILIES, patterns=None, harmonics=None, phases=4, n_random=16, seed=0,
-                          norm="peak", refine=True, max_sweeps=12, through="inertia", axis=None,
+                          norm="peak", refine=True, max_sweeps=12, through="inertia",
                           u_bar_range=(0.0, 10.0), n_scan=41, n_omega=400, executor=None, progress=False):
     """Search mistuning patterns of one strength for the largest flutter margin within a forced-response cap.
 
@@ -252,7 +253,7 @@ def intentional_mistuning(rotor, fit, strength, *, u_bar_forced, engine_orders, 
         Compass search from the best feasible candidate.
     max_sweeps : int
         Sweeps of the compass search at most (each: 2N moves in one batched evaluation).
-    through, axis
+    through
         See :class:`MistuningModel`.
     u_bar_range, n_scan
         The flutter search (:func:`~rotor_ss.flutter_sweep`).
@@ -265,7 +266,7 @@ def intentional_mistuning(rotor, fit, strength, *, u_bar_forced, engine_orders, 
     -------
     IntentionalMistuning
     """
-    model = as_model(rotor, fit, through, axis)
+    model = as_model(rotor, fit, through)
     if model.fit is None:
         raise ValueError("intentional_mistuning needs aerodynamics (fit): without airloads there is no flutter")
     n = model.n_blades
@@ -357,11 +358,8 @@ def intentional_mistuning(rotor, fit, strength, *, u_bar_forced, engine_orders, 
     margin = u / tuned - 1.0
     ok = feasible_of(u, amp)
     best = int(np.flatnonzero(ok)[np.argmax(u[ok])]) if ok.any() else None
-    frozen = []
-    for arr in (dev, g0[None] * (1.0 + dev), np.array(family), u, margin, amp, worst, ok, _pareto(margin, worst)):
-        arr = np.array(arr)
-        arr.setflags(write=False)
-        frozen.append(arr)
-    return IntentionalMistuning(*frozen, best=best, tuned_u_bar=float(tuned), strength=delta, engine_orders=orders,
+    arrays = [np.array(a) for a in (dev, g0[None] * (1.0 + dev), family, u, margin, amp, worst, ok,
+                                    _pareto(margin, worst))]
+    return IntentionalMistuning(*arrays, best=best, tuned_u_bar=float(tuned), strength=delta, engine_orders=orders,
                                 u_bar_forced=u_forced, amplification_cap=cap, whitehead_bound=whitehead_bound(n),
                                 n_blades=n)

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._frozen import ReadOnly
 from .._validate import check_u_bar, integer, positive_scalar, real_array
 from .bounds import DampingRegime, regime_of, whitehead_bound
 from .forced import default_omega, forced_chunk, tuned_peak
@@ -15,7 +16,7 @@ __all__ = ["WorstCaseResult", "worst_case_mistuning"]
 
 
 @dataclass(frozen=True, eq=False)
-class WorstCaseResult:
+class WorstCaseResult(ReadOnly):
     """The most amplifying mistuning pattern found within +-max_deviation.
 
     Attributes
@@ -55,7 +56,7 @@ class WorstCaseResult:
 
 
 def worst_case_mistuning(rotor, fit, u_bar, engine_order, max_deviation, *, n_starts=6, n_screen=256, seed=0,
-                         through="inertia", axis=None, omega=None, n_omega=400, maxiter=150):
+                         through="inertia", omega=None, n_omega=400, maxiter=150):
     """Search the blade frequency deviations within +-max_deviation for the largest forced-response amplification.
 
     1. Screening: ``n_screen`` random patterns (half uniform in the box, half
@@ -92,7 +93,7 @@ def worst_case_mistuning(rotor, fit, u_bar, engine_order, max_deviation, *, n_st
     WorstCaseResult
     """
     from scipy.optimize import minimize
-    model = as_model(rotor, fit, through, axis)
+    model = as_model(rotor, fit, through)
     u = float(check_u_bar(u_bar))
     n = integer("engine_order", engine_order, minimum=0)
     delta = positive_scalar("max_deviation", max_deviation, allowed="finite and > 0 (e.g. 0.02 for +-2 %)")
