@@ -348,7 +348,8 @@ def _state_space_points(rotors, fit, spec):
     out = []
     for s in range(0, len(rotors), _BLOCK):
         block = rotors[s:s + _BLOCK]
-        scan = _crossings(cm, grid, cm.structure_of(block), spec.xtol, all(r.is_tuned for r in block))
+        structure = cm.structure_of(block)
+        scan = _crossings(cm, grid, structure, spec.xtol, all(r.is_tuned for r in block))
         cr = scan["crossings"]
         for c, rotor in enumerate(block):
             start = bool(scan["unstable_at_start"][c].any())
@@ -357,7 +358,8 @@ def _state_space_points(rotors, fit, spec):
                 out.append((None, "unstable" if start else "stable", start))
                 continue
             i = onsets[np.argmin(cr["x"][onsets])]
-            res = flutter_mode(cascade_matrices(rotor, fit), float(cr["x"][i]), eigenvalue=cr["value"][i])
+            own = dataclasses.replace(cm, mass=structure[0][c], damping=structure[1][c], stiffness=structure[2][c])
+            res = flutter_mode(own, float(cr["x"][i]), eigenvalue=cr["value"][i])   # = cascade_matrices(rotor, fit)
             out.append((res, res.kind, start))
     return out
 
