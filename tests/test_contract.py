@@ -105,7 +105,8 @@ BENCHMARK_RESULTS = {"aero.py": ("seconds_per_point", "max_error", "compressible
                      "gust.py": ("kussner_seconds_per_value", "kussner_max_error", "kussner_speedup"),
                      "mistuning.py": ("speedup", "floor_ratio", "max_rel_diff"),
                      "tuned.py": ("speedup", "max_abs_diff"),
-                     "fits.py": ("three_point_max_error", "lsq3_max_error", "ratio")}
+                     "fits.py": ("three_point_max_error", "lsq3_max_error", "ratio"),
+                     "map.py": ("speedup_batched", "worker_scaling", "max_rel_diff")}
 BENCHMARK_LIMITS = {"max_rel_diff": 1e-9, "max_abs_diff": 1e-9, "lsq3_max_error": 1e-3, "max_error": 1e-6,
                     "compressible_max_error": 1e-6, "kussner_max_error": 1e-8}
 BENCHMARKS = pathlib.Path(__file__).resolve().parents[1] / "benchmarks"
