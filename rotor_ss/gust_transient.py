@@ -282,8 +282,10 @@ def _roots_from(roots, beta, n_lag_default):
 class _Projection:
     """Variable projection for one angle: Q(ik) = D + sum C_l g_l / (ik + g_l), Q(0) held exact (W6)."""
 
-    def __init__(self, k, data, feedthrough):
+    def __init__(self, k, data, feedthrough, log_hi=np.inf, penalty=10.0):
         self.s = 1j * k
+        self.log_hi = log_hi                                   # roots beyond e^log_hi are penalized (stiff states)
+        self.penalty = penalty
         self.data = data                                       # (n_k, 4): Q_L, Q_M, Q~_L, Q~_M
         self.static = data[0].real                             # k[0] = 0
         self.feedthrough = feedthrough
@@ -307,7 +309,9 @@ class _Projection:
         return full, Y - A @ coef
 
     def residual(self, x):
-        return self.solve(np.exp(np.cumsum(x)))[1].ravel() / self.scale
+        u = np.cumsum(x)
+        excess = max(0.0, u[-1] - self.log_hi)
+        return np.append(self.solve(np.exp(u))[1].ravel() / self.scale, self.penalty * excess)
 
 
 def fit_gust(aero, beta, axis=0.0, lags=4, k_max=1.0, n_k=48, roots=None, feedthrough=False):
@@ -369,7 +373,7 @@ def fit_gust(aero, beta, axis=0.0, lags=4, k_max=1.0, n_k=48, roots=None, feedth
     lo, hi = 1e-3 * kmax, 50.0 * kmax
     dx = np.log(_ROOT_RATIO)
     for b in range(folded.size):
-        vp = _Projection(k, data[b], feedthrough)
+        vp = _Projection(k, data[b], feedthrough, np.log(hi))
         if given is not None:
             g = given[b]
             if np.any(~np.isfinite(g)):
@@ -385,7 +389,7 @@ def fit_gust(aero, beta, axis=0.0, lags=4, k_max=1.0, n_k=48, roots=None, feedth
                 u0 = np.log(g0)
                 x0 = np.clip(np.r_[u0[0], np.diff(u0)], lower + 1e-9, upper - 1e-9)
                 sol = optimize.least_squares(vp.residual, x0, bounds=(lower, upper), method="trf",
-                                             xtol=1e-10, ftol=1e-12, gtol=1e-12, max_nfev=200)
+                                             xtol=1e-10, ftol=1e-12, gtol=1e-12, max_nfev=60)
                 if best is None or sol.cost < best.cost:
                     best = sol
             g = np.exp(np.cumsum(best.x))
