@@ -268,21 +268,28 @@ class GustForcing:
         ndarray of complex (n_w, N n_dof)
         """
         w = np.asarray(omega, dtype=float)
-        scale = 1.0 if omega_0 is None else float(omega_0)
-        k = w / (scale * u_bar)
         beta = _signed_beta(n_blades, engine_order)
-        if w.size > MAX_GUST_POINTS:
-            raise ValueError(f"omega has {w.size} frequencies; the gust forcing evaluates the exact model at each "
-                             f"and allows at most {MAX_GUST_POINTS}")
-        G = self.coefficients(k, beta, axis)                                      # (n_w, 2)
-        if not np.all(np.isfinite(G)):
-            raise ValueError(f"the gust model {self.aero!r} returned non-finite loads at some k in "
-                             f"{k.min():.6g}..{k.max():.6g}")
         phase = np.exp(1j * beta * np.arange(n_blades))
-        loads = 2.0 * u_bar ** 2 * G[:, None, :] * phase[None, :, None]           # (n_w, N, [L, M])
+        loads = self.pattern_loads(w, u_bar, n_blades, engine_order, axis, omega_0)[:, None, :] \
+            * phase[None, :, None]                                                # (n_w, N, [L, M])
         if n_dof == 1:
             return loads[..., 1]
         return loads.reshape(w.size, 2 * n_blades)
+
+    def pattern_loads(self, omega, u_bar, n_blades, engine_order, axis, omega_0=None):
+        """Blade 0's loads [f_0*, m_0*] = 2 u_bar^2 w_hat [G_L, G_M](k, beta) at each frequency (n_w, 2), (W4);
+        blade j carries them times exp(i j beta)."""
+        w = np.atleast_1d(np.asarray(omega, dtype=float))
+        if w.size > MAX_GUST_POINTS:
+            raise ValueError(f"omega has {w.size} frequencies; the gust forcing evaluates the exact model at each "
+                             f"and allows at most {MAX_GUST_POINTS}")
+        scale = 1.0 if omega_0 is None else float(omega_0)
+        k = w / (scale * u_bar)
+        G = self.coefficients(k, _signed_beta(n_blades, engine_order), axis)     # (n_w, 2)
+        if not np.all(np.isfinite(G)):
+            raise ValueError(f"the gust model {self.aero!r} returned non-finite loads at some k in "
+                             f"{k.min():.6g}..{k.max():.6g}")
+        return 2.0 * u_bar ** 2 * G
 
     def quasi_steady_forcing(self, u_bar, n_blades, engine_order, axis):
         """f_bar of (4-8) that the same gust gives when frozen: 2 u_bar^2 w_hat G_M(0, beta) (W4)."""
