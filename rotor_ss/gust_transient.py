@@ -48,7 +48,7 @@ from scipy import optimize
 
 from ._validate import check_fit, check_omega_0, check_rotor, check_u_bar, choice, integer, positive_scalar, \
     real_array
-from ._warnings import FitRangeWarning
+from ._warnings import ConvergenceWarning, FitRangeWarning
 from .aero.base import check_axis, require_gust_model, transfer_gust_axis
 from .multiblade import StandingWaveBasis, engine_order_matrix, fold_beta, wrap_beta
 
@@ -57,6 +57,8 @@ __all__ = ["GustTransient", "fit_gust", "gust_cascade_ss"]
 TWO_PI = 2.0 * np.pi
 _ROOT_RATIO = 1.2            # neighbouring roots at least this factor apart (as fit_transient)
 _MAX_LAGS = 8
+#: fit_gust warns (ConvergenceWarning) when its error at an angle exceeds this fraction of max |G| there.
+MAX_RELATIVE_ERROR = 0.05
 
 
 # ----------------------------------------------------------------------------------------- result
@@ -406,6 +408,15 @@ def fit_gust(aero, beta, axis=0.0, lags=4, k_max=1.0, n_k=48, roots=None, feedth
     err = np.maximum(np.abs(fp - Gp), np.abs(fm - Gm)).max(axis=(1, 2))
     info = {"k": k, "exact_plus": Gp * np.exp(1j * k)[None, :, None], "exact_minus": Gm * np.exp(1j * k)[None, :, None],
             "reports": reports, "roots": "shared" if given is not None else "fitted"}
+    size = np.maximum(np.abs(Gp).max(axis=(1, 2)), np.abs(Gm).max(axis=(1, 2)))
+    bad = err > MAX_RELATIVE_ERROR * size
+    if np.any(bad):
+        worst = int(np.argmax(err / size))
+        warnings.warn(f"the rational gust fit is {err[worst]:.3g} off ({100 * err[worst] / size[worst]:.3g} % of |G|) at "
+                      f"beta = {np.rad2deg(folded[worst]):.6g} deg over 0 <= k <= {kmax:g} (more than "
+                      f"{100 * MAX_RELATIVE_ERROR:g} %); use more lags, a smaller k_max or roots fitted anew (a compressible row's "
+                      "acoustic resonances in the range put square-root cusps no rational fit follows)",
+                      ConvergenceWarning, stacklevel=2)
     return dataclasses.replace(result, max_error=float(err.max()), max_error_per_beta=err, info=info)
 
 

@@ -93,7 +93,8 @@ def test_shared_roots_and_axis_transfer(cascade45, motion_fit, gust_fit):
     """Roots taken from the motion fit (3 lags): only residues fitted, and the stated error is the true one
     (0.12: the motion's roots do not suit the gust; fitted anew, 4 lags give 1.5e-3); moving the fit's axis is
     the exact rule G_M + 2 (eta - eta0) G_L."""
-    shared = fit_gust(cascade45, rs.interblade_phase_angles(N), axis=0.5, roots=motion_fit, n_k=24)
+    with pytest.warns(rs.ConvergenceWarning, match="roots fitted anew"):
+        shared = fit_gust(cascade45, rs.interblade_phase_angles(N), axis=0.5, roots=motion_fit, n_k=24)
     idx, _ = motion_fit.index_of(shared.beta)
     np.testing.assert_array_equal(shared.g, motion_fit.g[idx])
     k = np.linspace(0.0, 1.0, 41)
@@ -128,6 +129,16 @@ def test_gust_cascade_ss_is_the_series_connection(gust_fit, motion_fit):
     gust_in = [joined.input_labels.index(f"w_g[{j}]") for j in range(N)]
     alpha_out = [joined.output_labels.index(f"alpha[{j}]") for j in range(N)]
     np.testing.assert_allclose(H[np.ix_(alpha_out, gust_in)], Hs, rtol=1e-9, atol=1e-12 * np.abs(Hs).max())
+
+
+def test_a_fit_that_cannot_follow_warns():
+    """Compressible row, M = 0.5: acoustic resonances (square-root cusps) inside 0 <= k <= 1 at beta = 40, 80 deg;
+    four lags are 40 % of |G| off there, and fit_gust says so (ConvergenceWarning naming the angle)."""
+    sub = rs.SubsonicCascade(1.0, 45.0, 0.5)
+    assert sub.acoustic_resonances(2 * np.pi / 9, 1.0).size > 0
+    with pytest.warns(rs.ConvergenceWarning, match="beta = "):
+        fit = fit_gust(sub, [0.0, 2 * np.pi / 9], axis=0.5, lags=4, n_k=24)
+    assert fit.max_error_per_beta[1] > 0.05
 
 
 def test_bad_input(cascade45, gust_fit, motion_fit):
