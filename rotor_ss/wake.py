@@ -2,12 +2,12 @@
 
 n upstream obstructions (stator vanes, struts) or an inlet distortion of n cycles per revolution, fixed in
 space, are met by the rotating blades n times per revolution. Blade j, at theta_j = 2 pi j / N on the disk
-and theta_bar_j = theta_j - Omega t in space (thesis (4-4)), sees the pattern
+and theta_bar_j = theta_j - Omega t in space (thesis (4-4)), meets the pattern w(theta_bar) =
+Re[w0 exp(-i n theta_bar)] (any real pattern of n cycles, its phase in w0) as
 
-    w_j(t) = Re[w0 exp(i n theta_bar_j)]* = Re[w0 exp(i (n Omega t - n theta_j))]          (docs/theory.md (W1))
+    w_j(t) = Re[w0 exp(i (n Omega t - n theta_j))]                                        (docs/theory.md (W1))
 
-(* conjugated pattern: exp(-i n theta_bar_j) and its complex conjugate describe the same real pattern; the
-toolkit writes every harmonic as exp(+i omega t)), i.e. the forcing frequency and interblade phase angle
+(every harmonic is written exp(+i omega t)), i.e. the forcing frequency and interblade phase angle
 
     omega = n Omega,    beta = -2 pi n / N  (mod 2 pi, taken in (-pi, pi])               (W2)
 
