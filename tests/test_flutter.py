@@ -9,10 +9,11 @@ import pytest
 
 import rotor_ss as rs
 
+from .shared import CASCADE45, thesis_fit
 from .data.thesis_tables import NU, SECTION_3_1_MIDCHORD, SECTION_3_3, TABLE_2, table_11_arrays, transient_arrays
 
 FIT_11 = rs.TransientAero.from_table(**table_11_arrays(), axis=0.5)      # the thesis's own coefficients
-CASCADE = rs.WhiteheadCascade(gap_chord=1.0, stagger_deg=45.0)
+CASCADE = CASCADE45
 RANGE = (0.5, 10.0)
 
 
@@ -28,27 +29,36 @@ def fit_table_2(n_blades):
         rs.interblade_phase_angles(n_blades))
 
 
-@functools.lru_cache(maxsize=None)
-def least_squares_fit(n_blades=9, lags=3):
-    """The project's least-squares fit of the exact Whitehead coefficients, midchord, 0 <= k <= 1."""
-    return rs.fit_transient(CASCADE, rs.interblade_phase_angles(n_blades), axis=0.5, method="least-squares",
-                            lags=lags)
+def least_squares_fit():
+    """The project's least-squares fit of the exact Whitehead coefficients (3 lags), midchord, 0 <= k <= 1."""
+    return thesis_fit(3)
 
 
-ROTORS = {"tuned": lambda: rs.Rotor(9, NU),
-          "one blade": lambda: rs.Rotor.one_blade_mistuned(9, NU, 1.05),
-          "alternate": lambda: rs.Rotor.alternate_mistuned(9, NU, 1.05)}
+ROTORS = {"tuned": lambda: rs.Rotor(9, NU, elastic_axis=0.5),
+          "one blade": lambda: rs.Rotor.one_blade_mistuned(9, NU, 1.05, elastic_axis=0.5),
+          "alternate": lambda: rs.Rotor.alternate_mistuned(9, NU, 1.05, elastic_axis=0.5)}
 
 
-@functools.lru_cache(maxsize=None)
 def state_space_flutter(name, fit="table 11"):
-    f = FIT_11 if fit == "table 11" else least_squares_fit()
-    return rs.find_flutter(ROTORS[name](), f, RANGE)
+    """find_flutter with Table 11's coefficients, or (any other ``fit``) the least-squares fit; made once."""
+    return _state_space_flutter(name, fit == "table 11")
+
+
+@functools.lru_cache(maxsize=None)
+def _state_space_flutter(name, table_11):
+    return rs.find_flutter(ROTORS[name](), FIT_11 if table_11 else least_squares_fit(), RANGE)
 
 
 @functools.lru_cache(maxsize=None)
 def exact_flutter(name):
-    return rs.frequency_domain_flutter(ROTORS[name](), CASCADE, axis=0.5)
+    return rs.frequency_domain_flutter(ROTORS[name](), CASCADE)
+
+
+@functools.lru_cache(maxsize=None)
+def traveling_wave_points(stagger=45.0):
+    """The exact per-wave flutter points (B4) of the tuned rotor (midchord) on the s/c = 1 cascade."""
+    cascade = CASCADE if stagger == 45.0 else rs.WhiteheadCascade(1.0, stagger)
+    return rs.traveling_wave_flutter(ROTORS["tuned"](), cascade)
 
 
 def change(a, b):
@@ -272,9 +282,9 @@ def test_tuned_exact_flutter_per_wave_equals_the_tuned_solution_of_b4():
     """(B4) per traveling wave: zero damping means Im A_D(k, beta) = 0 and
     u_bar = gamma_a / sqrt(k^2 + 2 Re A_D / nu) at the flutter k; the first wave is 40 deg forward; the
     mistuned solver on the tuned rotor finds the same point."""
-    per_wave = rs.tuned_flutter_exact(rs.Rotor(9, NU), CASCADE, axis=0.5)
-    r = per_wave.critical
-    assert r == 1 and per_wave.direction[r] == "forward"
+    per_wave = traveling_wave_points()
+    r = per_wave.critical_index
+    assert r == 1 and per_wave.direction[r] == "forward" and per_wave.critical.direction == "forward"
     for i in np.flatnonzero(~np.isnan(per_wave.u_bar)):
         A = CASCADE.coefficients(per_wave.k[i], per_wave.beta[i], axis=0.5)[1, 1]
         assert abs(A.imag) < 1e-9
@@ -297,7 +307,7 @@ def test_damped_frequency_domain_flutter_matches_state_space():
     """With structural damping the harmonic condition is a quadratic eigenproblem in gamma; it agrees
     with the StateSpace flutter point (least-squares fit) to 0.2 %."""
     for rotor in (rs.Rotor(9, NU, damping_ratio=0.003), rs.Rotor.one_blade_mistuned(9, NU, damping_ratio=0.003)):
-        exact = rs.frequency_domain_flutter(rotor, CASCADE, axis=0.5)
+        exact = rs.frequency_domain_flutter(rotor.replace(elastic_axis=0.5), CASCADE)
         ss = rs.find_flutter(rotor, least_squares_fit(), RANGE)
         assert abs(change(ss.u_bar, exact.u_bar)) < 0.002 and abs(change(ss.k, exact.k)) < 0.002
         assert exact.u_bar > exact_flutter("tuned").u_bar          # damping raises the flutter speed
@@ -309,17 +319,17 @@ def test_bending_torsion_flutter_state_space_matches_frequency_domain():
     N = 5 cascade with Whitehead's. StateSpace (least-squares fits, all four types) against the exact
     frequency-domain solution."""
     iso_fit = rs.fit_transient(rs.IsolatedAirfoil(), [0.0], axis=0.35, method="least-squares", lags=3, k_max=1.5)
-    blade = rs.Rotor.bending_torsion(1, 50.0, 0.5, 0.5, static_unbalance=0.2)
+    blade = rs.Rotor.bending_torsion(1, 50.0, 0.5, 0.5, static_unbalance=0.2, elastic_axis=0.35)
     ss = rs.find_flutter(blade, iso_fit, (0.1, 20.0))
-    exact = rs.frequency_domain_flutter(blade, rs.IsolatedAirfoil(), axis=0.35, k_range=(0.02, 3.0))
+    exact = rs.frequency_domain_flutter(blade, rs.IsolatedAirfoil())
     print(f"isolated bending-torsion: exact u_bar = {exact.u_bar:.4f}, k = {exact.k:.4f}; "
           f"StateSpace {ss.u_bar:.4f}, {ss.k:.4f}")
     assert abs(change(ss.u_bar, exact.u_bar)) < 0.005 and abs(change(ss.k, exact.k)) < 0.005
     assert ss.blade_motion.shape == (1, 2)
     fit5 = rs.fit_transient(CASCADE, rs.interblade_phase_angles(5), axis=0.35, method="least-squares", lags=3)
-    rotor = rs.Rotor.bending_torsion(5, 50.0, 0.5, 0.5, static_unbalance=0.2)
+    rotor = rs.Rotor.bending_torsion(5, 50.0, 0.5, 0.5, static_unbalance=0.2, elastic_axis=0.35)
     ss = rs.find_flutter(rotor, fit5, (0.1, 20.0))
-    exact = rs.frequency_domain_flutter(rotor, CASCADE, axis=0.35)
+    exact = rs.frequency_domain_flutter(rotor, CASCADE)
     print(f"N = 5 bending-torsion: exact u_bar = {exact.u_bar:.4f}, k = {exact.k:.4f}; "
           f"StateSpace {ss.u_bar:.4f}, {ss.k:.4f}")
     assert abs(change(ss.u_bar, exact.u_bar)) < 0.002 and abs(change(ss.k, exact.k)) < 0.002
@@ -354,8 +364,8 @@ def test_a_pure_bending_flutter_mode_is_scaled_by_its_bending():
     """(3-37)-(3-40) for a flutter mode without torsion: a blade without static unbalance whose damped
     bending (omega_h / omega_alpha = 0.5) flutters first. The mode is h alone; it is scaled and phased by
     h / b (regression: scaling by max |alpha| ~ 1e-19 gave |h| ~ 5e18 and a phase of round-off)."""
-    blade = rs.Rotor.bending_torsion(1, 10.0, 0.5, 0.5, bending_damping_ratio=0.2 / 21)
-    res = rs.frequency_domain_flutter(blade, UncoupledAero(), axis=0.5)
+    blade = rs.Rotor.bending_torsion(1, 10.0, 0.5, 0.5, bending_damping_ratio=0.2 / 21, elastic_axis=0.5)
+    res = rs.frequency_domain_flutter(blade, UncoupledAero())
     assert res.kind == "flutter" and res.frequency == pytest.approx(0.4767, abs=1e-4)     # the bending branch
     np.testing.assert_allclose(res.blade_motion, [[1.0, 0.0]], atol=1e-9)
     np.testing.assert_allclose(res.blade_amplitude, 1.0)
@@ -378,7 +388,7 @@ def test_aerodynamic_damping_b8_beside_the_transient_decay_rate_figure_8():
             k = p[:, r].imag / u
             zeta_exact = rs.aerodynamic_damping(CASCADE, k, beta[r], inertia_ratio=NU, axis=0.5)
             np.testing.assert_allclose(-p[:, r].real, zeta_exact, atol=tol)
-    per_wave = rs.tuned_flutter_exact(rotor, CASCADE, axis=0.5)
+    per_wave = traveling_wave_points()                  # rotor.replace(elastic_axis=0.5)
     z = rs.aerodynamic_damping(CASCADE, per_wave.k[1], per_wave.beta[1], inertia_ratio=NU, axis=0.5)
     assert abs(z) < 1e-10
 
@@ -447,24 +457,35 @@ def test_bad_input_raises_clear_errors():
     with pytest.raises(ValueError, match="72"):
         rs.find_flutter(rs.Rotor(5, NU), FIT_11, RANGE)
     with pytest.raises(ValueError, match="tuned"):
-        rs.tuned_flutter_exact(rs.Rotor.one_blade_mistuned(9, NU), CASCADE)
+        rs.traveling_wave_flutter(rs.Rotor.one_blade_mistuned(9, NU, elastic_axis=0.5), CASCADE)
+    with pytest.raises(ValueError, match=r"elastic_axis=eta"):                 # an exact model needs the axis
+        rs.frequency_domain_flutter(rotor, CASCADE)
+    rotor = rotor.replace(elastic_axis=0.5)
     # the frequency-domain solvers check their ranges too (a reversed or one-ended range was accepted, or
     # failed with an IndexError)
     for bad in ((5.0, 1.0), (1.0,), (-1.0, np.inf), (np.inf, np.inf)):
         with pytest.raises(ValueError, match="u_bar_range"):
-            rs.frequency_domain_flutter(rotor, CASCADE, axis=0.5, u_bar_range=bad)
+            rs.frequency_domain_flutter(rotor, CASCADE, u_bar_range=bad)
     with pytest.raises(ValueError, match="u_bar_range"):
-        rs.tuned_flutter_exact(rotor, CASCADE, axis=0.5, u_bar_range=(2.0, 1.0))
-    with pytest.raises(ValueError, match="k_range"):
-        rs.frequency_domain_flutter(rotor, CASCADE, axis=0.5, k_range=(0.0, 1.0))
+        rs.traveling_wave_flutter(rotor, CASCADE, u_bar_range=(2.0, 1.0))
+    with pytest.raises(ValueError, match="k must be"):
+        rs.frequency_domain_flutter(rotor, CASCADE, k=(0.0, 1.0))
     with pytest.raises(TypeError, match="coefficients"):
         rs.frequency_domain_flutter(rotor, FIT_11)
     with pytest.raises(TypeError, match="cm must be"):
         rs.flutter_mode(rotor, 2.0)
     with pytest.raises(ValueError, match="u_bar"):
         rs.flutter_mode(rs.cascade_matrices(rotor, FIT_11), -2.0)
-    with pytest.warns(RuntimeWarning, match="already unstable"):
-        assert rs.find_flutter(rotor, FIT_11, (3.0, 6.0)).kind == "unstable"
+    # unstable at the lower end (the 40 and 80 deg waves flutter below u_bar = 3): flagged and named, and the
+    # search goes on to the genuine onset above it, the 120 deg wave's (Section 3.2: three forward waves by 5)
+    with pytest.warns(RuntimeWarning, match=r"unstable already at u_bar = 3.*1 ND forward.*2 ND forward"):
+        res = rs.find_flutter(rotor, FIT_11, (3.0, 6.0))
+    assert res.kind == "flutter" and res.unstable_at_start and res.nodal_diameter == 3
+    assert not state_space_flutter("tuned").unstable_at_start
+    _, p = rs.traveling_wave_eigenvalues(rotor, FIT_11, [res.u_bar - 1e-6, res.u_bar + 1e-6])
+    assert p[0, 3].real < 0 < p[1, 3].real                         # the onset of the 120 deg forward wave
+    with pytest.warns(RuntimeWarning, match="unstable already"):
+        assert rs.find_flutter(rotor, FIT_11, (5.0, 6.0)).kind == "unstable"      # no onset left in the range
 
 
 def test_stability_locus_tells_lag_branches_from_structural_ones():
@@ -474,3 +495,121 @@ def test_stability_locus_tells_lag_branches_from_structural_ones():
     locus = rs.stability_locus(rs.Rotor(1, NU), fit, np.linspace(0.1, 4.0, 20))
     assert locus.lag_branch.sum() == 3 and (~locus.lag_branch).sum() == 2
     assert np.all(np.abs(locus.loci[0, ~locus.lag_branch].imag) > 0.9)
+
+
+# ------------------------------------------------- the lowest onset on any branch (issue 13, issue 14)
+@functools.lru_cache(maxsize=None)
+def fit_axis_075():
+    """The converged fit (3 lags) about 75 % chord, 0 <= k <= 1."""
+    return rs.fit_transient(CASCADE, rs.interblade_phase_angles(9), axis=0.75, method="least-squares", lags=3)
+
+
+def test_a_wave_unstable_at_low_speed_hides_no_later_onset_every_route():
+    """s/c = 1, stagger 45 deg, axis 0.75, N = 9, nu = 86.2: the 40 deg forward wave is very weakly unstable at
+    low speed (zeta_A ~ -5e-6 for k > 2.2), restabilizes and flutters at u_bar = 1.848. Skipping the wave because
+    it was unstable at the start of the k scan reported 2.848 at 80 deg -- non-conservative by 54 %. Every route
+    gives 1.848 at 40 deg: the exact per-wave determinant (B4) (flagging the wave unstable at its start, with a
+    warning), the exact mistuned-form determinant, and the StateSpace model with the converged fit over a u_bar
+    range where the fit is valid (k <= 1). The determinant's crossing is checked against its equations (B8)."""
+    rotor = rs.Rotor(9, NU, elastic_axis=0.75)
+    with pytest.warns(RuntimeWarning, match=r"beta = 40 deg \(1 nodal diameter forward\) wave is unstable already"):
+        pts = rs.traveling_wave_flutter(rotor, CASCADE)
+    tw = pts.critical
+    assert tw.interblade_phase_deg == pytest.approx(40.0) and pts.unstable_at_start[pts.critical_index]
+    assert tw.unstable_at_start and tw.nodal_diameter == 1 and tw.direction == "forward"
+    assert tw.u_bar == pytest.approx(1.848, abs=5e-4)
+    onsets = [p for p in tw.neutral_points if p["beta"] == pts.beta[1]]     # restabilized, then its onset
+    assert [p["onset"] for p in onsets][-1] and not onsets[0]["onset"] and onsets[0]["u_bar"] < tw.u_bar
+    k, gamma = tw.k, tw.frequency
+    assert abs(rs.aerodynamic_damping(CASCADE, k, tw.beta, inertia_ratio=NU, axis=0.75)) < 1e-10   # (B8)
+    A_D = CASCADE.coefficients(k, tw.beta, axis=0.75)[1, 1]
+    assert NU * (1 - gamma**2) == pytest.approx(2 * A_D.real / k**2 * gamma**2, rel=1e-8)     # real part of (B4)
+    with pytest.warns(RuntimeWarning, match="unstable already at the lowest speed"):
+        fd = rs.frequency_domain_flutter(rotor, CASCADE)
+    assert fd.unstable_at_start
+    for name in ("u_bar", "k", "frequency", "interblade_phase"):
+        assert getattr(fd, name) == pytest.approx(getattr(tw, name), rel=1e-7), name
+    assert (fd.kind, fd.nodal_diameter, fd.direction) == ("flutter", 1, "forward")
+    ss = rs.find_flutter(rotor, fit_axis_075(), (1.0, 10.0))
+    assert ss.u_bar == pytest.approx(tw.u_bar, rel=0.005) and ss.nodal_diameter == 1
+    assert ss.direction == "forward" and not ss.unstable_at_start
+    assert ss.k <= fit_axis_075().k_range[1]
+
+
+@pytest.mark.parametrize("stagger,axis", [(45.0, 0.25), (30.0, 0.6), (60.0, 0.4)])
+def test_traveling_and_standing_wave_routes_agree_at_sampled_axes_and_staggers(stagger, axis):
+    """Beyond the thesis's case (no document tabulates these): the exact per-wave determinant (report 001 /
+    thesis (B4), traveling waves), its mistuned blade-space form and the standing-wave StateSpace model with a
+    converged fit give the same flutter point and wave; the exact routes to 1e-7, the fitted one to the fit's
+    0.5 %. Sampled staggers 30-60 deg and axes 0.25-0.6, s/c = 1, N = 6, nu = 86.2."""
+    cas = rs.WhiteheadCascade(1.0, stagger)
+    rotor = rs.Rotor(6, NU, elastic_axis=axis)
+    kk = np.geomspace(0.05, 2.0, 60)
+    tw = rs.traveling_wave_flutter(rotor, cas, k=kk).critical
+    fd = rs.frequency_domain_flutter(rotor, cas, k=kk)
+    fit = rs.fit_transient(cas, rs.interblade_phase_angles(6), axis=axis, method="least-squares", lags=3, n_k=21)
+    ss = rs.find_flutter(rotor, fit, (0.3, 10.0))
+    assert tw.kind == fd.kind == ss.kind == "flutter"
+    for name in ("u_bar", "k", "frequency", "interblade_phase"):
+        assert getattr(fd, name) == pytest.approx(getattr(tw, name), rel=1e-7), name
+        assert getattr(ss, name) == pytest.approx(getattr(tw, name), rel=0.005), name
+    assert (ss.nodal_diameter, ss.direction) == (fd.nodal_diameter, fd.direction) == (tw.nodal_diameter, tw.direction)
+
+
+def test_a_coarse_scan_does_not_pick_the_wrong_mode():
+    """Issue 14: find_flutter(..., n_scan=8) returned the 80 deg wave's crossing (u_bar 2.53, 2 nodal diameters)
+    for the tuned rotor whose flutter is the 40 deg wave's at 2.478: the coarse grid mixed the two branches,
+    which go unstable 0.05 apart between two scan points. The kernel refines such intervals; every n_scan gives
+    the fine scan's answer, and so does the batched sweep."""
+    fit = least_squares_fit()
+    fine = rs.find_flutter(rs.Rotor(9, NU), fit, (0.5, 10.0), n_scan=201)
+    assert fine.nodal_diameter == 1 and fine.direction == "forward"
+    for n_scan in (3, 5, 8, 12):
+        coarse = rs.find_flutter(rs.Rotor(9, NU), fit, (0.5, 10.0), n_scan=n_scan)
+        assert coarse.u_bar == pytest.approx(fine.u_bar, abs=1e-8), n_scan
+        assert coarse.nodal_diameter == 1
+    sweep = rs.flutter_sweep(rs.Rotor(9, NU), fit, np.ones((1, 9)), (0.5, 10.0), n_scan=8)
+    assert sweep.u_bar[0] == pytest.approx(fine.u_bar, abs=1e-8)
+    # the neutral points list the 80 deg wave's onset right above
+    onsets = [p["u_bar"] for p in fine.neutral_points if p["onset"]]
+    assert onsets[0] == pytest.approx(fine.u_bar) and 0 < onsets[1] - onsets[0] < 0.1
+
+
+@functools.lru_cache(maxsize=None)
+def mirrored_fit():
+    """The converged fit of the mirrored cascade, stagger -45 deg (midchord, N = 9)."""
+    return rs.fit_transient(rs.WhiteheadCascade(1.0, -45.0), rs.interblade_phase_angles(9), axis=0.5,
+                            method="least-squares", lags=3)
+
+
+@pytest.mark.parametrize("stagger,direction", [(45.0, "forward"), (-45.0, "backward")])
+def test_one_result_type_the_same_fields_and_values_from_every_route(stagger, direction):
+    """Issue 13: the same tuned rotor through the standing-wave StateSpace analysis (find_flutter), the exact
+    traveling-wave determinant (traveling_wave_flutter) and its blade-space form (frequency_domain_flutter)
+    gives one FlutterResult with the same fields and values: nodal diameter, direction, interblade phase,
+    wave index, blade motion. Stagger -45 deg mirrors the thesis's cascade (A(k, beta; -xi) = A(k, -beta; xi)):
+    the backward 40 deg wave flutters, at the same speed."""
+    rotor = rs.Rotor(9, NU, elastic_axis=0.5)
+    if stagger > 0:                                     # the same calls the other tests make, made once
+        ss, fd = state_space_flutter("tuned", "least squares"), exact_flutter("tuned")
+    else:
+        ss = rs.find_flutter(rotor, mirrored_fit(), RANGE)
+        fd = rs.frequency_domain_flutter(rotor, rs.WhiteheadCascade(1.0, stagger))
+    tw = traveling_wave_points(stagger).critical
+    assert type(ss) is type(tw) is type(fd) is rs.FlutterResult
+    assert ss.as_dict().keys() == tw.as_dict().keys() == fd.as_dict().keys()
+    for r in (ss, tw, fd):
+        assert (r.kind, r.nodal_diameter, r.direction, r.unstable_at_start) == ("flutter", 1, direction, False)
+        assert r.wave_index == (1 if stagger > 0 else 8)
+        assert r.interblade_phase_deg == pytest.approx(40.0 if stagger > 0 else -40.0)
+    for name in ("u_bar", "k", "frequency"):
+        assert getattr(fd, name) == pytest.approx(getattr(tw, name), rel=1e-9), name
+        assert getattr(ss, name) == pytest.approx(getattr(tw, name), rel=0.002), name       # the fit's error
+    for a, b in ((ss, tw), (fd, tw)):
+        np.testing.assert_allclose(a.blade_amplitude, b.blade_amplitude, atol=1e-8)
+        np.testing.assert_allclose(np.exp(1j * a.blade_phase), np.exp(1j * b.blade_phase), atol=1e-8)
+    assert ss.method == "state-space" and tw.method == "traveling-wave" and fd.method == "frequency-domain"
+    # the mirror image flutters at the same speed (exact routes)
+    other = traveling_wave_points(-stagger).critical
+    assert other.u_bar == pytest.approx(tw.u_bar, rel=1e-10)
+    assert other.interblade_phase == pytest.approx(-tw.interblade_phase, abs=1e-12)

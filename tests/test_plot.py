@@ -2,7 +2,6 @@
 python-control where it has a plot (pole_zero_plot on PoleZeroData, bode_plot, time_response_plot), labels
 its axes in the documents' terms, and shows the physics (checked on the drawn data)."""
 
-import functools
 
 import matplotlib
 
@@ -16,13 +15,14 @@ import pytest  # noqa: E402
 import rotor_ss as rs  # noqa: E402
 from rotor_ss import plot  # noqa: E402
 
+from .shared import CASCADE45, thesis_fit  # noqa: E402
+
 NU = 86.2
-CASCADE = rs.WhiteheadCascade(gap_chord=1.0, stagger_deg=45.0)
+CASCADE = CASCADE45
 
 
-@functools.lru_cache(maxsize=None)
 def fit():
-    return rs.fit_transient(CASCADE, rs.interblade_phase_angles(9), axis=0.5, method="least-squares", lags=2)
+    return thesis_fit(2)
 
 
 @pytest.fixture(autouse=True)
@@ -97,11 +97,16 @@ def test_flutter_mode_and_sweep_plots():
     phases = cplt.axes[1, 0].get_lines()[0].get_ydata()
     np.testing.assert_allclose(phases, 40.0 * np.arange(9), atol=1e-6)     # tuned: 40 deg steps (Figure 13)
     levels = [0.0, 0.05, 0.1]
-    sweep = [rs.find_flutter(rs.Rotor.alternate_mistuned(9, NU, 1 + lv), fit(), (0.5, 10)) for lv in levels]
-    cplt = plot.flutter_sweep_plot(levels, sweep, marks={"thesis": (0.05, 4.0)})
+    patterns = np.stack([rs.alternate_frequencies(9, 1 + lv) for lv in levels])
+    sweep = rs.flutter_sweep(rs.Rotor(9, NU), fit(), patterns, (0.5, 10))    # the FlutterSweep itself is drawn
+    cplt = plot.flutter_sweep_plot(sweep, marks={"thesis": (0.05, 4.0)})
     assert cplt.axes.shape == (2, 1) and "u_bar" in cplt.axes[0, 0].get_ylabel()
     u = cplt.axes[0, 0].get_lines()[0].get_ydata()
+    np.testing.assert_allclose(cplt.axes[0, 0].get_lines()[0].get_xdata(), 100 * np.array(levels), atol=1e-9)
     assert np.all(np.diff(u) > 0)                                          # Figure 12 rises
+    listed = [rs.find_flutter(rs.Rotor.alternate_mistuned(9, NU, 1 + lv), fit(), (0.5, 10)) for lv in levels]
+    np.testing.assert_allclose(plot.flutter_sweep_plot(listed, levels=levels).axes[0, 0].get_lines()[0].get_ydata(),
+                               u, atol=1e-9)                              # a list of FlutterResult draws the same
 
 
 def test_flutter_mode_plot_compares_with_the_rotors_own_waves():
@@ -127,11 +132,11 @@ def test_coefficient_plot():
 
 def test_damping_plots():
     v = np.linspace(0.5, 8.0, 16)
-    sweep = rs.damping_sweep(CASCADE, v, np.deg2rad(np.arange(0, 360, 45)), dof="torsion", inertia_ratio=NU)
+    blade = rs.Rotor(9, NU, elastic_axis=0.5)
+    sweep = rs.damping_sweep(blade, CASCADE, v, np.deg2rad(np.arange(0, 360, 45)), dof="torsion")
     cplt = plot.damping_sweep_plot({"stagger 45": sweep})
     assert len(cplt.axes[0, 0].get_lines()) == 8 + 1
-    fine = rs.damping_sweep(CASCADE, [3.0, 5.0], np.deg2rad(np.arange(0, 360, 15)), dof="torsion",
-                            inertia_ratio=NU)
+    fine = rs.damping_sweep(blade, CASCADE, [3.0, 5.0], np.deg2rad(np.arange(0, 360, 15)), dof="torsion")
     cplt = plot.damping_vs_phase_plot(fine, [3.0, 5.0])
     x = cplt.axes[0, 0].get_lines()[0].get_xdata()
     assert x[0] == 0 and x[-1] == 360                                      # closed periodic curve
@@ -143,10 +148,16 @@ def test_damping_plots():
 
 
 def test_static_unbalance_and_kussner_plots():
-    sweep = rs.static_unbalance_sweep(CASCADE, [0.0, 0.2], n_blades=6, mass_ratio=100.0, r_alpha=0.5,
-                                      frequency_ratio=0.5, k=np.geomspace(0.1, 1.5, 12))
+    rotor = rs.Rotor.bending_torsion(6, 100.0, 0.5, 0.5, elastic_axis=0.5)
+    sweep = rs.static_unbalance_sweep(rotor, CASCADE, [0.0, 0.2], k=np.geomspace(0.1, 1.5, 12))
     cplt = plot.static_unbalance_plot(sweep)
     assert "x_alpha" in cplt.axes[0, 0].get_xlabel()
+    np.testing.assert_allclose(cplt.axes[0, 0].get_lines()[0].get_ydata(), sweep.u_bar)
+    pts = rs.traveling_wave_flutter(rotor, CASCADE, k=np.geomspace(0.1, 1.5, 12))
+    cplt = plot.flutter_points_plot(pts)
+    star = [ln for ln in cplt.axes[0, 0].get_lines() if ln.get_marker() == "*"][0]
+    assert star.get_ydata()[0] == pytest.approx(pts.critical.u_bar)
+    assert star.get_xdata()[0] == pytest.approx(pts.critical.interblade_phase_deg)
     s = np.linspace(0.0, 30.0, 31)
     cplt = plot.kussner_plot({"exact": rs.step_gust_response(s), "jones": rs.step_gust_response(s, method="jones")})
     psi = cplt.axes[0, 0].get_lines()[0].get_ydata()
@@ -197,3 +208,38 @@ def test_flutter_result_plots_its_own_mode():
     assert isinstance(cplt, control.ControlPlot)
     phases = cplt.axes[1, 0].lines[0].get_ydata()
     assert np.allclose(np.diff(phases), 40.0, atol=1.0)
+
+
+def test_only_the_figures_module_imports_matplotlib():
+    """Issue 13: no module outside rotor_ss.plot imports matplotlib or the figures module at import time.
+    python-control itself imports matplotlib.pyplot, so a fresh interpreter imports control first and then
+    every rotor_ss module but plot with the import statement spied on: none of them may import matplotlib or
+    rotor_ss.plot (the result objects' .plot() methods do, when called)."""
+    import pkgutil
+    import subprocess
+    import sys
+    names = sorted(m.name for m in pkgutil.walk_packages(rs.__path__, "rotor_ss.") if m.name != "rotor_ss.plot")
+    assert len(names) > 30 and "rotor_ss.app.cli" in names and "rotor_ss.mistuning.montecarlo" in names
+    code = f"""
+import builtins, importlib, importlib.util, sys, control
+seen, real = [], builtins.__import__
+def spy(name, globals=None, locals=None, fromlist=(), level=0):
+    g = globals or {{}}
+    caller = g.get("__name__", "")
+    if caller.split(".")[0] == "rotor_ss":
+        full = importlib.util.resolve_name("." * level + name, g.get("__package__")) if level else name
+        for t in [full] + [full + "." + f for f in (fromlist or ())]:
+            if t.split(".")[0] == "matplotlib" or t == "rotor_ss.plot":
+                seen.append((caller, t))
+    return real(name, globals, locals, fromlist, level)
+builtins.__import__ = spy
+for name in {names!r}:
+    importlib.import_module(name)
+print(seen)
+print("rotor_ss.plot" in sys.modules)
+"""
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr[-2000:]
+    seen, plot_loaded = res.stdout.strip().splitlines()
+    assert seen == "[]", seen
+    assert plot_loaded == "False"

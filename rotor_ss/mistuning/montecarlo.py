@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._frozen import ReadOnly
 from .._validate import choice, integer, real_array
 from .bounds import DampingRegime, whitehead_bound
 from .flutter import flutter_sweep
@@ -55,7 +56,7 @@ def mistuning_samples(n_blades, std, n_samples, seed=None, distribution="normal"
 
 
 @dataclass(frozen=True)
-class MonteCarloStatistics:
+class MonteCarloStatistics(ReadOnly):
     """Summary of Monte Carlo samples (nan samples, e.g. no flutter in range, left out and counted)."""
 
     n: int
@@ -86,7 +87,7 @@ class MonteCarloStatistics:
 
 
 @dataclass(frozen=True, eq=False)
-class MonteCarloResult:
+class MonteCarloResult(ReadOnly):
     """Random-mistuning Monte Carlo of one quantity (forced-response amplification or flutter u_bar).
 
     Attributes
@@ -137,33 +138,11 @@ class MonteCarloResult:
         v = self.values[np.isfinite(self.values)]
         return float(np.mean(v > level)) if v.size else float("nan")
 
-    def plot(self, ax=None, bins="auto", **kwargs):
-        """Histogram of the samples, with the tuned value, the mean and (amplification) Whitehead's bound.
-
-        Returns
-        -------
-        (matplotlib.figure.Figure, matplotlib.axes.Axes)
-        """
-        import matplotlib.pyplot as plt
-        if ax is None:
-            fig, ax = plt.subplots()
-        else:
-            fig = ax.figure
-        v = self.values[np.isfinite(self.values)]
-        kwargs.setdefault("color", "C0")
-        kwargs.setdefault("alpha", 0.75)
-        ax.hist(v, bins=bins, **kwargs)
-        ax.axvline(self.tuned, color="k", ls="--", label=f"tuned ({self.tuned:.4g})")
-        ax.axvline(self.statistics.mean, color="C1", label=f"mean ({self.statistics.mean:.4g})")
-        if self.bound is not None:
-            ax.axvline(self.bound, color="C3", ls=":", label=f"Whitehead (1 + sqrt N)/2 = {self.bound:.3g}")
-        label = {"amplification": "amplification (largest blade peak / tuned peak)",
-                 "flutter u_bar": "flutter reduced velocity u_bar"}[self.quantity]
-        ax.set_xlabel(label)
-        ax.set_ylabel("samples")
-        ax.set_title(f"{self.n_samples} rotors, {self.distribution} mistuning, std {self.std:g}")
-        ax.legend(fontsize="small")
-        return fig, ax
+    def plot(self, ax=None, bins="auto", title=None, **kwargs):
+        """Histogram of the samples with the tuned value, the mean and (amplification) Whitehead's bound:
+        :func:`rotor_ss.plot.monte_carlo_plot` (a ``control.ControlPlot``)."""
+        from ..plot import monte_carlo_plot
+        return monte_carlo_plot(self, ax=ax, bins=bins, title=title, **kwargs)
 
 
 def _mc_frequencies(model, std, n_samples, seed, distribution, keep_mean):
@@ -172,7 +151,7 @@ def _mc_frequencies(model, std, n_samples, seed, distribution, keep_mean):
 
 
 def monte_carlo_forced_response(rotor, fit, u_bar, engine_order, std, n_samples=200, seed=None, *,
-                                distribution="normal", keep_mean=True, through="inertia", axis=None, omega=None,
+                                distribution="normal", keep_mean=True, through="inertia", omega=None,
                                 n_omega=400, executor=None, chunk_size=32, progress=None):
     """Monte Carlo of the engine-order forced-response amplification of randomly mistuned rotors.
 
@@ -194,7 +173,7 @@ def monte_carlo_forced_response(rotor, fit, u_bar, engine_order, std, n_samples=
     n_samples : int
     seed : int, SeedSequence or Generator, optional
     distribution : {"normal", "uniform"}
-    keep_mean, through, axis, omega, n_omega, executor, chunk_size, progress
+    keep_mean, through, omega, n_omega, executor, chunk_size, progress
         See :func:`mistuning_samples` and :func:`forced_response_sweep`.
 
     Returns
@@ -203,7 +182,7 @@ def monte_carlo_forced_response(rotor, fit, u_bar, engine_order, std, n_samples=
         ``values`` = amplification; ``bound`` = Whitehead's; ``regime`` says
         whether the bound applies.
     """
-    model = as_model(rotor, fit, through, axis)
+    model = as_model(rotor, fit, through)
     g = _mc_frequencies(model, std, n_samples, seed, distribution, keep_mean)
     sweep = forced_response_sweep(model, None, u_bar, engine_order, g, omega, n_omega=n_omega, executor=executor,
                                   chunk_size=chunk_size, progress=progress)
@@ -215,7 +194,7 @@ def monte_carlo_forced_response(rotor, fit, u_bar, engine_order, std, n_samples=
 
 
 def monte_carlo_flutter(rotor, fit, std, n_samples=200, seed=None, *, distribution="normal", keep_mean=True,
-                        through="inertia", axis=None, u_bar_range=(0.0, 10.0), n_scan=41, xtol=1e-10,
+                        through="inertia", u_bar_range=(0.0, 10.0), n_scan=41, xtol=1e-10,
                         executor=None, chunk_size=32, progress=None):
     """Monte Carlo of the flutter reduced velocity of randomly mistuned rotors (thesis Section 3.3).
 
@@ -230,7 +209,7 @@ def monte_carlo_flutter(rotor, fit, std, n_samples=200, seed=None, *, distributi
         ``values`` = flutter u_bar (nan where none in range), ``tuned`` = the
         tuned rotor's; ``sweep.relative`` = values / tuned.
     """
-    model = as_model(rotor, fit, through, axis)
+    model = as_model(rotor, fit, through)
     g = _mc_frequencies(model, std, n_samples, seed, distribution, keep_mean)
     sweep = flutter_sweep(model, None, g, u_bar_range, n_scan=n_scan, xtol=xtol, executor=executor,
                           chunk_size=chunk_size, progress=progress)
