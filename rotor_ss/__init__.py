@@ -31,6 +31,9 @@ from .mistuning import *  # noqa: F401,F403
 from . import influence, disk
 from .influence import *  # noqa: F401,F403
 from .disk import *  # noqa: F401,F403
+from . import wake, gust_transient
+from .wake import *  # noqa: F401,F403
+from .gust_transient import *  # noqa: F401,F403
 
 __version__ = "0.1.0"
 
@@ -38,4 +41,5 @@ __all__ = (["AcousticResonanceWarning", "ConvergenceWarning", "FitRangeWarning",
             "RotorSSWarning", "TransientAero", "fit_transient",
             "transient_from_rational_theodorsen", "JONES_THEODORSEN", "THESIS_THEODORSEN"]
            + list(_aero_all) + multiblade.__all__ + rotor.__all__ + model.__all__ + flutter.__all__
-           + response.__all__ + travelingwave.__all__ + mistuning.__all__ + influence.__all__ + disk.__all__)
+           + response.__all__ + travelingwave.__all__ + mistuning.__all__ + influence.__all__ + disk.__all__
+           + wake.__all__ + gust_transient.__all__)

@@ -386,8 +386,11 @@ def fit_gust(aero, beta, axis=0.0, lags=4, k_max=1.0, n_k=48, roots=None, feedth
             lower = np.r_[np.log(lo), np.full(n_lag - 1, dx)]
             upper = np.r_[np.log(hi), np.full(n_lag - 1, np.log(hi / lo))]
             best = None
-            for a, c in ((0.1, 1.0), (0.03, 0.5), (0.3, 3.0), (0.05, 2.0)):
-                g0 = np.geomspace(a * kmax, c * kmax, n_lag) if n_lag > 1 else np.array([np.sqrt(a * c) * kmax])
+            starts = [np.geomspace(a * kmax, c * kmax, n_lag) if n_lag > 1 else np.array([np.sqrt(a * c) * kmax])
+                      for a, c in ((0.3, 3.0), (0.1, 1.0))]
+            if b > 0:
+                starts.insert(0, g_all[b - 1])                 # the neighbouring angle's roots (usually the best)
+            for g0 in starts:
                 u0 = np.log(g0)
                 x0 = np.clip(np.r_[u0[0], np.diff(u0)], lower + 1e-9, upper - 1e-9)
                 sol = optimize.least_squares(vp.residual, x0, bounds=(lower, upper), method="trf",

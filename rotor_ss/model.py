@@ -638,7 +638,7 @@ def batch_state_matrices(rotors, fit, u_bar, omega_0=None):
     return cm.state_matrix(u[None, :], omega_0, structure), cm
 
 
-def cascade_ss(rotor, fit, u_bar, outputs="blade", omega_0=None, engine_order=None, name=None):
+def cascade_ss(rotor, fit, u_bar, outputs="blade", omega_0=None, engine_order=None, name=None, gust=None):
     """A tuned or mistuned blade row as a ``control.StateSpace``, thesis (3-26)-(3-34).
 
     States: the multiblade coordinates q (3-26) ('q_c[0]', 'q_c[1]', 'q_s[1]',
@@ -669,6 +669,11 @@ def cascade_ss(rotor, fit, u_bar, outputs="blade", omega_0=None, engine_order=No
         (thesis (4-6), (4-7)).
     name : str, optional
         System name.
+    gust : GustTransient, optional
+        A rational gust fit (:func:`~rotor_ss.fit_gust`): add the gust input signals 'w_g[j]' (upwash over
+        U at blade j's leading edge; with ``engine_order`` also 'wg_cos', 'wg_sin') through the gust's lag
+        states, docs/theory.md (W7) (:func:`~rotor_ss.gust_cascade_ss`); outputs may then include
+        "gust_load" ('m_g[j]', 'f_g[j]').
 
     Returns
     -------
@@ -682,6 +687,10 @@ def cascade_ss(rotor, fit, u_bar, outputs="blade", omega_0=None, engine_order=No
     >>> sys = cascade_ss(Rotor(9, 86.2), fit, u_bar=4.0)                 # doctest: +SKIP
     >>> sys.poles()                                                      # doctest: +SKIP
     """
+    if gust is not None:
+        from .gust_transient import gust_cascade_ss
+        return gust_cascade_ss(rotor, fit, gust, u_bar, outputs=outputs, omega_0=omega_0, engine_order=engine_order,
+                               name=name)
     return cascade_matrices(rotor, fit).state_space(u_bar, outputs=outputs, omega_0=omega_0,
                                                                 engine_order=engine_order, name=name)
 

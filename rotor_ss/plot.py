@@ -46,6 +46,7 @@ __all__ = [
     "damping_sweep_plot", "damping_vs_phase_plot", "decay_rate_plot", "static_unbalance_plot", "flutter_points_plot",
     "monte_carlo_plot", "use_agg",
     "kussner_plot", "frequency_response_plot", "modal_response_plot", "impulse_plot", "save",
+    "quasi_steady_map_plot",
 ]
 
 TYPE_NAMES = {(0, 0): "A_A", (0, 1): "A_B", (1, 0): "A_C", (1, 1): "A_D"}
@@ -90,14 +91,11 @@ def use_agg():
         matplotlib.use("Agg")
 
 
-def save(cplt, path, dpi=110, tight=True):
-    """Save the figure of a ControlPlot (or a matplotlib figure) as PNG and close it; returns the path.
-
-    ``tight`` crops to the drawn extent (legends outside the axes included; it draws the figure twice).
-    """
+def save(cplt, path, dpi=110):
+    """Save the figure of a ControlPlot (or a matplotlib figure) as PNG and close it; returns the path."""
     plt = _plt()
     fig = getattr(cplt, "figure", cplt)
-    fig.savefig(path, dpi=dpi, bbox_inches="tight" if tight else None)
+    fig.savefig(path, dpi=dpi, bbox_inches="tight")
     plt.close(fig)
     return path
 
@@ -948,4 +946,52 @@ def impulse_plot(response, envelope=True, title=None, ax=None):
         axes[1, 0].set_xlabel("nondimensional time tau = omega_0 t")
         axes[1, 0].legend(fontsize=7, ncol=3)
         axes[1, 0].grid(True, alpha=0.3)
+    return _control_plot(fig, axes)
+
+
+# ------------------------------------------------------------------ gust forcing (issue 12)
+def quasi_steady_map_plot(qs_map, ax=None, title=None, levels=None):
+    """The quasi-steady assumption as a map (docs/theory.md (W5)): |unsteady / quasi-steady moment| and its phase
+    against R / b and engine order, with the line R / b = 20 n / pi of thesis (4-2).
+
+    Parameters
+    ----------
+    qs_map : QuasiSteadyMap
+        From :func:`rotor_ss.quasi_steady_map`.
+    ax : two axes, optional
+        (magnitude, phase).
+    levels : sequence of float, optional
+        Contour levels of the magnitude (default 0.5, 0.7, 0.8, 0.9, 0.95, 0.99).
+
+    Returns
+    -------
+    control.ControlPlot
+    """
+    fig, axes = _axes(ax, 1, 2, figsize=(11, 4.5))
+    rb = np.asarray(qs_map.radius_over_semichord, dtype=float)
+    n = np.asarray(qs_map.engine_order, dtype=float)
+    levels = [0.5, 0.7, 0.8, 0.9, 0.95, 0.99] if levels is None else list(levels)
+    panels = ((qs_map.magnitude, "|M_gust / M_quasi-steady|", "viridis", levels),
+              (qs_map.phase_deg, "phase of M_gust / M_quasi-steady (deg)", "RdBu_r", None))
+    for a, (data, label, cmap, lev) in zip(axes[0], panels):
+        if rb.size > 1 and n.size > 1:
+            mesh = a.pcolormesh(rb, n, data, shading="nearest", cmap=cmap)
+            fig.colorbar(mesh, ax=a, label=label)
+            if lev is not None:
+                cs = a.contour(rb, n, data, levels=lev, colors="w", linewidths=0.8)
+                a.clabel(cs, fontsize=7, fmt="%.2f")
+        else:                                   # one row or column: curves
+            x, ys = (rb, data) if n.size == 1 else (n, data.T)
+            for i, y in enumerate(np.atleast_2d(ys)):
+                a.plot(x, y, color=f"C{i}")
+            a.set_ylabel(label)
+        line = 20.0 * n / np.pi
+        if n.size > 1:
+            a.plot(line, n, "r--", lw=1.5, label="(4-2): R / b = 20 n / pi")
+            a.set_ylabel("engine order n")
+            a.legend(fontsize=8, loc="lower right")
+        a.set_xscale("log")
+        a.set_xlabel("R / b (radius over semichord)")
+        a.grid(True, alpha=0.3)
+    axes[0, 0].set_title(title or f"N = {qs_map.n_blades}, axis {qs_map.axis:g}: {qs_map.model}", fontsize=9)
     return _control_plot(fig, axes)

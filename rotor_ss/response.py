@@ -32,6 +32,15 @@ Damping from the half-power points (4-15): (Delta omega)_half-power = 2 zeta
 omega_n, beside the eigenvalue damping zeta = -Re p / |p| of the forced mode
 (a / omega_0 = -zeta omega_n / omega_0).
 
+Gust forcing (issue 12, docs/theory.md (W1)-(W5)): with ``forcing_model="gust"``
+the engine order is a wake or distortion of upwash w_hat = w0 / U met with
+the same phase pattern (beta = -2 pi n / N), and the loads at each frequency
+come from the EXACT gust coefficients at k = omega / u_bar:
+m_j* = 2 u_bar^2 w_hat G_M(k, beta) e^{i j beta} (and the lift f_j* with G_L
+on bending-torsion blades). Since the pattern is that of (4-9), they enter
+the same StateSpace through the engine-order inputs (and a lift pair
+'eo_f_cos', 'eo_f_sin' for bending-torsion blades), scaled per frequency.
+
 Transient response (Section 4.2, Figure 23): :func:`blade_impulse_response`
 (``control.impulse_response``) with the envelope of the ring-down from the
 analytic signal (``scipy.signal.hilbert``), and :func:`blade_forced_response`
@@ -57,8 +66,9 @@ from scipy import optimize, signal
 from ._crossings import round_off
 from ._validate import check_fit, check_rotor, check_u_bar, choice, integer, positive_scalar, real_array
 from .model import cascade_matrices, cascade_ss
-from .multiblade import aliased_nodal_diameter, traveling_wave_basis
+from .multiblade import aliased_nodal_diameter, engine_order_matrix, traveling_wave_basis
 from .rotor import Rotor
+from .wake import check_forcing_model, check_gust
 from ._frozen import ReadOnly
 
 __all__ = [
@@ -266,16 +276,23 @@ class EngineOrderResponse(ReadOnly):
         Direction of the forcing wave: "backward" (beta = -2 pi n / N for
         n mod N < N / 2), "forward" (aliased) or "standing".
     forcing : complex
-        f_bar = f_cn + i f_sn (4-8).
+        f_bar = f_cn + i f_sn (4-8) (quasi-steady); the gust's w0 / U (gust).
     u_bar : float
     omega_0 : float or None
     poles : ndarray of complex
         Eigenvalues of the system (the flutter eigenvalues (3-21)).
     system : control.StateSpace
-        The engine-order system of :func:`engine_order_ss`.
+        The engine-order system of :func:`engine_order_ss` (with the lift pair
+        'eo_f_cos', 'eo_f_sin' for a gust on bending-torsion blades).
     frequency_response : control.FrequencyResponseData
-        Its raw frequency response (inputs 'eo_cos', 'eo_sin').
+        Its raw frequency response (inputs 'eo_cos', 'eo_sin', ...).
     rotor : Rotor
+    forcing_model : str
+        "quasi-steady" (thesis (4-3)-(4-9)) or "gust" (docs/theory.md (W4)).
+    gust : GustForcing or None
+        The gust (its exact model and amplitude) for ``forcing_model="gust"``.
+    moment_axis : float or None
+        The axis eta the gust moments are taken about (the blade row's elastic axis).
     """
 
     omega: np.ndarray
@@ -293,6 +310,9 @@ class EngineOrderResponse(ReadOnly):
     system: control.StateSpace
     frequency_response: control.FrequencyResponseData
     rotor: Rotor
+    forcing_model: str = "quasi-steady"
+    gust: object = None
+    moment_axis: float | None = None
 
     # ------------------------------------------------------------ arrays
     @property
@@ -334,19 +354,39 @@ class EngineOrderResponse(ReadOnly):
         return float(self.blade_amplitude.max())
 
     # ------------------------------------------------------- evaluation
+    def pattern_amplitudes(self, omega):
+        """Amplitudes of the engine-order input pairs at each frequency, shape (n_w, n_pairs).
+
+        Quasi-steady: f_bar (one pair, the moments). Gust: 2 u_bar^2 w_hat G_M(k, beta) for the moment
+        pair and, on bending-torsion blades, 2 u_bar^2 w_hat G_L(k, beta) for the lift pair, from the exact
+        gust coefficients at k = omega / u_bar (docs/theory.md (W4)).
+        """
+        w = np.atleast_1d(np.asarray(omega, dtype=float))
+        if self.forcing_model != "gust":
+            return np.full((w.size, 1), self.forcing, dtype=complex)
+        return _gust_amplitudes(self.gust, w, self.u_bar, self.rotor, self.engine_order, self.moment_axis,
+                                self.omega_0)
+
+    def _input_vectors(self, omega):
+        """B {1, -i} times the pattern amplitudes: the state-space forcing vector at each frequency (n_w, n_x)."""
+        sys = self.system
+        amp = self.pattern_amplitudes(omega)
+        pairs = sys.B.reshape(sys.nstates, -1, 2) @ np.array([1.0, -1j])      # (n_x, n_pairs)
+        return amp @ pairs.T
+
     def _parts(self):
         sys = self.system
-        b = sys.B @ np.array([1.0, -1j]) * self.forcing
         labels = sys.output_labels
         rows = [labels.index(f"alpha[{j}]") for j in range(self.n_blades)]
-        return sys.A, b, sys.C[rows]
+        return sys.A, sys.C[rows]
 
     def evaluate(self, omega):
         """Blade responses alpha_bar_j at other frequencies, by one batched solve (n_w', N)."""
         w = _check_omega(omega)
-        A, b, C = self._parts()
+        A, C = self._parts()
+        b = self._input_vectors(w)
         Z = 1j * w[:, None, None] * np.eye(A.shape[0]) - A
-        x = np.linalg.solve(Z, np.broadcast_to(b, (w.size, b.size))[..., None])[..., 0]
+        x = np.linalg.solve(Z, b[..., None])[..., 0]
         return x @ C.T
 
     def _peak_index(self, blade):
@@ -434,7 +474,8 @@ class EngineOrderResponse(ReadOnly):
             omega = float(real_array("omega", omega, minimum=0.0, ndim=0,
                                      allowed="one finite frequency >= 0 (n Omega / omega_0)"))
             j = self._peak_index(blade)[1]
-        A, b, C = self._parts()
+        A, C = self._parts()
+        b = self._input_vectors(omega)[0]
         lam, V = np.linalg.eig(A)
         terms = (C[j] @ V) * np.linalg.solve(V, b) / (1j * omega - lam)
         mag = np.abs(terms)
@@ -544,18 +585,44 @@ class EngineOrderResponse(ReadOnly):
 
     def __repr__(self):
         return (f"EngineOrderResponse(engine_order={self.engine_order}, nodal_diameter={self.nodal_diameter}, "
-                f"direction={self.direction!r}, u_bar={self.u_bar:g}, n_omega={self.omega.size}, "
+                f"direction={self.direction!r}, forcing_model={self.forcing_model!r}, u_bar={self.u_bar:g}, "
+                f"n_omega={self.omega.size}, "
                 f"max_amplitude={self.max_amplitude:.6g})")
 
 
 # -------------------------------------------------------------- the analysis
+def _gust_amplitudes(gust, w, u_bar, rotor, engine_order, axis, omega_0):
+    """Per-frequency amplitudes of the moment (and lift) engine-order pairs for a gust (W4), (n_w, n_dof)."""
+    blade0 = gust.pattern_loads(w, u_bar, rotor.n_blades, engine_order, axis, omega_0)   # blade 0: [f_0*, m_0*]
+    return blade0[:, ::-1] if rotor.n_dof == 2 else blade0[:, 1:]
+
+
+def _gust_system(rotor, fit, u_bar, engine_order, omega_0):
+    """engine_order_ss with, for bending-torsion blades, the lift pattern pair 'eo_f_cos', 'eo_f_sin'."""
+    cm = cascade_matrices(rotor, fit)
+    full = cm.state_space(u_bar, outputs=("blade", "modal"), omega_0=omega_0, engine_order=engine_order)
+    B, inputs = full.B[:, -2:], ["eo_cos", "eo_sin"]
+    if rotor.n_dof == 2:
+        T = np.zeros((2 * rotor.n_blades, 2))
+        T[0::2] = engine_order_matrix(rotor.n_blades, engine_order)          # lifts on the h dof (4-6)
+        B = np.hstack([B, cm.input_matrix(omega_0) @ T])
+        inputs += ["eo_f_cos", "eo_f_sin"]
+    sys = control.ss(full.A, B, full.C, np.zeros((full.C.shape[0], B.shape[1])), states=full.state_labels,
+                     inputs=inputs, outputs=full.output_labels)
+    return sys, cm.axis
+
+
 def engine_order_response(rotor, fit, u_bar, engine_order, omega, forcing=1.0, omega_0=None,
-                          radius_over_semichord=None):
+                          radius_over_semichord=None, forcing_model="quasi-steady", gust=None):
     """Steady response of a tuned or mistuned blade row to engine-order forcing, thesis (4-3)-(4-14).
 
     One ``control.frequency_response`` of :func:`engine_order_ss` at all
     frequencies; the aerodynamics (transient coefficients) are not recomputed
-    per frequency.
+    per frequency. With ``forcing_model="gust"`` the forcing is a wake or
+    distortion of the same engine order (docs/theory.md (W1)-(W4)): the loads
+    at each frequency come from the exact gust coefficients at
+    k = omega / u_bar (``gust.aero``), not from a fit, and drive the same
+    StateSpace through its engine-order inputs.
 
     Parameters
     ----------
@@ -575,12 +642,17 @@ def engine_order_response(rotor, fit, u_bar, engine_order, omega, forcing=1.0, o
     radius_over_semichord : float, optional
         R / b of the reference section: checks the quasi-steady forcing
         assumption R / b >= 20 n / pi (4-2) and warns
-        (:class:`~rotor_ss.QuasiSteadyWarning`) when it fails.
+        (:class:`~rotor_ss.QuasiSteadyWarning`) when it fails (quasi-steady forcing only).
+    forcing_model : {"quasi-steady", "gust"}
+        The thesis's quasi-steady moment f_bar (default), or the gust ``gust``.
+    gust : GustForcing, optional
+        For ``forcing_model="gust"``: ``rs.gust_forcing(aero, flow_angle_deg=...)`` (its exact model and
+        amplitude w0 / U at blade 0's midchord). Moments about the blade row's elastic axis.
 
     Returns
     -------
     EngineOrderResponse
-        ``.blade_amplitude`` and ``.blade_phase`` of shape (len(omega), N).
+        ``.blade_amplitude`` and ``.blade_phase`` of shape (len(omega), N); ``.forcing_model``.
 
     Examples
     --------
@@ -593,17 +665,37 @@ def engine_order_response(rotor, fit, u_bar, engine_order, omega, forcing=1.0, o
     w = _check_omega(omega)
     f = _check_forcing(forcing)
     u = float(check_u_bar(u_bar))
+    model = check_forcing_model(forcing_model)
     scale = 1.0 if omega_0 is None else positive_scalar("omega_0", omega_0,
                                                          allowed="finite and > 0 (reference frequency, rad/s)")
-    if radius_over_semichord is not None:
+    if model == "gust":
+        if gust is None:
+            raise ValueError("forcing_model='gust' needs gust=rs.gust_forcing(aero, flow_angle_deg=...) (the exact "
+                             "gust model and the gust's amplitude)")
+        check_gust(gust)
+        if f != 1.0:
+            raise ValueError(f"forcing is the quasi-steady moment f_bar (4-8); with forcing_model='gust' the amplitude "
+                             f"is the gust's (gust_forcing(aero, upwash=...)); got forcing={forcing!r}")
+        if u <= 0:
+            raise ValueError(f"u_bar must be > 0 for a gust forcing (k = omega / u_bar); got {u_bar!r}")
+    elif gust is not None:
+        raise ValueError("gust is given but forcing_model is 'quasi-steady'; pass forcing_model='gust' to use it")
+    if radius_over_semichord is not None and model == "quasi-steady":
         from .aero.kussner import quasi_steady_check
         quasi_steady_check(radius_over_semichord, n)
     if u > 0:
         fit.check_k(w / scale / u, what="excitation reduced frequency omega b / U")
-    sys = engine_order_ss(rotor, fit, u, n, outputs=("blade", "modal"), omega_0=omega_0)
+    if model == "gust":
+        sys, axis = _gust_system(rotor, fit, u, n, omega_0)
+        amp = _gust_amplitudes(gust, w, u, rotor, n, axis, omega_0)          # (n_w, n_pairs)
+        f = gust.upwash
+    else:
+        sys, axis = engine_order_ss(rotor, fit, u, n, outputs=("blade", "modal"), omega_0=omega_0), None
+        amp = np.full((w.size, 1), f)
     frd = control.frequency_response(sys, w, squeeze=False)
-    H = np.asarray(frd.complex)                               # (n_out, 2, n_w)
-    resp = ((H[:, 0] - 1j * H[:, 1]) * f).T                  # (n_w, n_out)
+    H = np.asarray(frd.complex)                               # (n_out, 2 n_pairs, n_w)
+    pairs = H[:, 0::2] - 1j * H[:, 1::2]                      # (n_out, n_pairs, n_w): the patterns T {1, -i}
+    resp = np.einsum("opw,wp->wo", pairs, amp)                # (n_w, n_out)
     labels = sys.output_labels
     N = rotor.n_blades
     alpha = resp[:, [labels.index(f"alpha[{j}]") for j in range(N)]]
@@ -620,7 +712,8 @@ def engine_order_response(rotor, fit, u_bar, engine_order, omega, forcing=1.0, o
     return EngineOrderResponse(omega=w, blade_response=alpha, bending_response=bending, modal_response=modal,
                                coordinate_names=modal_names, engine_order=n, nodal_diameter=r,
                                direction=_direction(sign), forcing=f, u_bar=u, omega_0=omega_0,
-                               poles=poles, system=sys, frequency_response=frd, rotor=rotor)
+                               poles=poles, system=sys, frequency_response=frd, rotor=rotor, forcing_model=model,
+                               gust=gust, moment_axis=axis)
 
 
 # ------------------------------------------------------------ amplification

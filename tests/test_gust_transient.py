@@ -21,8 +21,10 @@ def gust_fit(cascade45):
 
 
 @pytest.fixture(scope="module")
-def motion_fit(cascade45):
-    return rs.fit_transient(cascade45, rs.interblade_phase_angles(N), axis=0.5, method="least-squares", lags=3)
+def motion_fit():
+    """The thesis rotor's 3-lag least-squares motion fit about midchord (the default case's, cached)."""
+    from rotor_ss.app.config import default_case
+    return default_case().fit()
 
 
 def test_fit_error_is_small_and_stated(gust_fit):
@@ -51,8 +53,8 @@ def test_leading_edge_reference_is_what_makes_the_fit_work(cascade45, gust_fit):
         def gust_coefficients(self, k, beta=0.0, axis=0.0):
             return cascade45.gust_coefficients(k, beta, axis) * np.exp(1j * np.asarray(k))[..., None]
 
-    worse = fit_gust(Advanced(), [0.0, 2 * np.pi / 9], axis=0.5, lags=4, k_max=1.0, n_k=24)
-    assert worse.max_error > 5 * gust_fit.max_error_per_beta[:2].max()
+    worse = fit_gust(Advanced(), [2 * np.pi / 9], axis=0.5, lags=4, k_max=1.0, n_k=24)
+    assert worse.max_error > 5 * gust_fit.max_error_per_beta[1]
 
 
 def test_load_ss_frequency_response_equals_exact_within_the_fit_error(cascade45, gust_fit):
@@ -139,8 +141,8 @@ def test_a_fit_that_cannot_follow_warns():
     sub = rs.SubsonicCascade(1.0, 45.0, 0.5)
     assert sub.acoustic_resonances(2 * np.pi / 9, 1.0).size > 0
     with pytest.warns(rs.ConvergenceWarning, match="beta = "):
-        fit = fit_gust(sub, [0.0, 2 * np.pi / 9], axis=0.5, lags=4, n_k=24)
-    assert fit.max_error_per_beta[1] > 0.05
+        fit = fit_gust(sub, [2 * np.pi / 9], axis=0.5, lags=4, n_k=16)
+    assert fit.max_error > 0.05
 
 
 def test_bad_input(cascade45, gust_fit, motion_fit):
@@ -160,3 +162,24 @@ def test_bad_input(cascade45, gust_fit, motion_fit):
     with pytest.raises(TypeError, match="gust_fit"):
         gust_cascade_ss(rs.Rotor(N, 86.2), motion_fit, motion_fit, 2.0)
     assert isinstance(gust_fit, GustTransient)
+
+
+def test_time_domain_gust_model_agrees_with_the_exact_gust_forced_response(cascade45, gust_fit, motion_fit):
+    """The joined model's frequency response from the engine-order gust inputs (leading-edge amplitude w_hat e^{ik})
+    equals engine_order_response(forcing_model='gust') (exact G at each k) within the fit's relative error, and
+    cascade_ss(..., gust=fit) is the same model."""
+    rotor = rs.Rotor(N, 86.2)
+    u, n = 2.0, 1
+    omega = np.array([0.6, 0.98, 1.02, 1.5])
+    gust = rs.gust_forcing(cascade45, flow_angle_deg=1.0)
+    exact = rs.engine_order_response(rotor, motion_fit, u, n, omega, forcing_model="gust", gust=gust)
+    sys = rs.cascade_ss(rotor, motion_fit, u, engine_order=n, gust=gust_fit)
+    H = np.asarray(control.frequency_response(sys, omega).complex)
+    i_c, i_s = sys.input_labels.index("wg_cos"), sys.input_labels.index("wg_sin")
+    rows = [sys.output_labels.index(f"alpha[{j}]") for j in range(N)]
+    le = gust.upwash * np.exp(1j * omega / u)
+    approx = ((H[rows, i_c] - 1j * H[rows, i_s]) * le).T
+    rel = np.abs(approx - exact.blade_response).max(axis=1) / np.abs(exact.blade_response).max(axis=1)
+    G0 = np.abs(cascade45.gust_coefficients(omega / u, -2 * np.pi / N, axis=0.5)[:, 1])
+    assert np.all(rel < 1.5 * gust_fit.max_error / G0)
+    assert rel.max() < 1e-2

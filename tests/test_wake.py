@@ -173,3 +173,162 @@ def test_bad_input_names_the_parameter(cascade45):
     with pytest.raises(ValueError, match="radius_over_semichord"):
         quasi_steady_map(cascade45, 9, 1, [10.0, float("nan")])
     assert isinstance(gust_forcing(cascade45, upwash=0.01), GustForcing)
+
+
+# ------------------------------------------------------------------------ forced response (gust)
+@pytest.fixture(scope="module")
+def fit45():
+    """The thesis rotor's 3-lag least-squares fit about midchord: the default case's (cached, shared with the
+    command-line tests)."""
+    from rotor_ss.app.config import default_case
+    fit = default_case().fit()
+    assert fit.method == "least-squares" and fit.n_lag == 3 and fit.axis == 0.5
+    return fit
+
+
+def _direct_blade_solve(rotor, fit, u, omega, loads):
+    """Blade equations in blade coordinates, solved directly per frequency (no StateSpace, no multiblade basis):
+    [-w^2 nu + i w 2 zeta gamma nu + nu gamma^2 - 2 u^2 E(k)] alpha = m, E = F diag(A(k, beta_r)) F^-1 from the
+    fit's traveling-wave coefficients (thesis (2-4), (3-10))."""
+    N = rotor.n_blades
+    nu, g, z = rotor.inertia_ratio, rotor.frequency_ratio, rotor.damping_ratio
+    out = []
+    for w, m in zip(omega, loads):
+        Ap, Am = fit.approximate([w / u], warn=False)                      # (n_beta, 1, 2, 2), beta_r r <= N/2
+        r = np.arange(N)
+        A = np.where(r <= N // 2, Ap[np.minimum(r, N - r), 0, 1, 1], Am[np.minimum(r, N - r), 0, 1, 1])
+        E = rs.blade_operator(A)
+        Z = np.diag(-w ** 2 * nu + 1j * w * 2 * z * g * nu + nu * g ** 2) - 2 * u ** 2 * E
+        out.append(np.linalg.solve(Z, m))
+    return np.array(out)
+
+
+def test_gust_forced_response_equals_direct_blade_solve(fit45, gust45):
+    """forcing_model='gust' (StateSpace, engine-order inputs scaled per frequency by the exact gust moment) equals
+    a direct complex solve of the blade equations with the same forcing (the exact gust moments per blade), 1e-10."""
+    rotor = rs.Rotor.one_blade_mistuned(9, 86.2)
+    u, n = 2.0, 2
+    omega = np.linspace(0.9, 1.1, 7)
+    fr = rs.engine_order_response(rotor, fit45, u, n, omega, forcing_model="gust", gust=gust45)
+    assert fr.forcing_model == "gust" and fr.moment_axis == 0.5
+    loads = gust45.blade_loads(omega, u, 9, n, axis=0.5)
+    direct = _direct_blade_solve(rotor, fit45, u, omega, loads)
+    np.testing.assert_allclose(fr.blade_response, direct, rtol=1e-10, atol=1e-10 * np.abs(direct).max())
+    np.testing.assert_allclose(fr.evaluate(omega), fr.blade_response, rtol=1e-10)
+    qs = rs.engine_order_response(rotor, fit45, u, n, omega)
+    assert qs.forcing_model == "quasi-steady" and fr.nodal_diameter == qs.nodal_diameter == 2
+    assert fr.direction == qs.direction == "backward"
+
+
+def test_gust_over_quasi_steady_response_is_the_map_ratio(cascade45, fit45, gust45):
+    """Torsion blades, tuned or mistuned: the gust response over the quasi-steady response of the same gust frozen
+    (f_bar = 2 u^2 w_hat G_M(0, beta)) is rho = G_M(k, beta) / G_M(0, beta) of the map at R / b = n u / omega, at
+    every frequency and blade; at large R / b (k = omega / u small) it tends to 1 like k: |rho - 1| < 4 k (3 % at k = 0.01, R / b = 200 for n = 1; 39 % on the (4-2) line)."""
+    u, n = 2.0, 1
+    omega = np.array([0.02, 0.05, 0.2, 1.0])
+    for rotor in (rs.Rotor(9, 86.2), rs.Rotor.alternate_mistuned(9, 86.2)):
+        fr = rs.engine_order_response(rotor, fit45, u, n, omega, forcing_model="gust", gust=gust45)
+        f_bar = gust45.quasi_steady_forcing(u, 9, n, 0.5)
+        qs = rs.engine_order_response(rotor, fit45, u, n, omega, forcing=f_bar)
+        ratio = fr.blade_response / qs.blade_response
+        m = quasi_steady_map(cascade45, 9, n, n * u / omega)
+        np.testing.assert_allclose(ratio, np.broadcast_to(m.ratio[0][:, None], ratio.shape), rtol=1e-9)
+    k = omega / u
+    assert np.all(np.abs(m.ratio[0][:2] - 1) < 4 * k[:2])
+    assert abs(m.ratio[0][-1]) < 0.5                                      # thesis forced case: R / b = 2
+
+
+def test_gust_response_bending_torsion_has_the_lift(cascade45, gust45):
+    """Bending-torsion blades: the gust's lift enters the bending dof too; the direct solve with the exact lift and
+    moment on every blade (fit's 2x2 coefficients) agrees to 1e-10."""
+    N = 4
+    fit = rs.fit_transient(cascade45, rs.interblade_phase_angles(N), axis=0.4, method="least-squares", lags=1,
+                           k=np.linspace(0.0, 1.0, 11))
+    rotor = rs.Rotor.bending_torsion(N, 60.0, 0.5, 0.6)
+    u, n = 1.5, 1
+    omega = np.array([0.5, 0.8])
+    fr = rs.engine_order_response(rotor, fit, u, n, omega, forcing_model="gust", gust=gust45)
+    assert fr.system.input_labels == ["eo_cos", "eo_sin", "eo_f_cos", "eo_f_sin"]
+    loads = gust45.blade_loads(omega, u, N, n, axis=0.4, n_dof=2)          # interleaved f_j, m_j
+    sys = rs.cascade_ss(rotor, fit, u)
+    B = sys.B
+    names = list(sys.input_labels)
+    order = [names.index(f"{'f' if i % 2 == 0 else 'm'}[{i // 2}]") for i in range(2 * N)]
+    x = np.array([np.linalg.solve(1j * w * np.eye(sys.nstates) - sys.A, B[:, order] @ l) for w, l in zip(omega, loads)])
+    C = sys.C[[sys.output_labels.index(f"alpha[{j}]") for j in range(N)]]
+    np.testing.assert_allclose(fr.blade_response, x @ C.T, rtol=1e-10)
+
+
+def test_gust_forcing_bad_input(fit45, gust45):
+    rotor = rs.Rotor(9, 86.2)
+    w = np.array([1.0])
+    with pytest.raises(ValueError, match="forcing_model"):
+        rs.engine_order_response(rotor, fit45, 2.0, 1, w, forcing_model="wake")
+    with pytest.raises(ValueError, match="gust"):
+        rs.engine_order_response(rotor, fit45, 2.0, 1, w, forcing_model="gust")
+    with pytest.raises(TypeError, match="gust"):
+        rs.engine_order_response(rotor, fit45, 2.0, 1, w, forcing_model="gust", gust=fit45)
+    with pytest.raises(ValueError, match="forcing_model"):
+        rs.engine_order_response(rotor, fit45, 2.0, 1, w, gust=gust45)
+    with pytest.raises(ValueError, match="forcing"):
+        rs.engine_order_response(rotor, fit45, 2.0, 1, w, forcing=2.0, forcing_model="gust", gust=gust45)
+    with pytest.raises(ValueError, match="u_bar"):
+        rs.engine_order_response(rotor, fit45, 0.0, 1, w, forcing_model="gust", gust=gust45)
+
+
+# ----------------------------------------------------------------------- command line, file, figure
+def test_cli_forced_gust_json_has_the_quasi_steady_keys(capsys, fit45):
+    """`rotor-ss forced --forcing gust --json`: the keys of the quasi-steady forcing plus forcing_model and the
+    amplitude; its peak is the library's gust response of the thesis's rotor (1 deg, u_bar 2, n = 1)."""
+    import json
+
+    from rotor_ss.app import cli
+
+    def run(*argv):
+        assert cli.main(list(argv) + ["--json"]) == 0
+        return json.loads(capsys.readouterr()[0])
+
+    qs = run("forced", "--points", "41")
+    gust = run("forced", "--points", "41", "--forcing", "gust", "--flow-angle-deg", "0.5")
+    assert set(qs) <= set(gust) and qs["forcing_model"] == "quasi-steady" and gust["forcing_model"] == "gust"
+    assert gust["flow_angle_deg"] == 0.5 and gust["nodal_diameter"] == 1 and gust["direction"] == "backward"
+    omega = np.linspace(0.9, 1.1, 41)
+    lib = rs.engine_order_response(rs.Rotor(9, 86.2, elastic_axis=0.5), fit45, 2.0, 1, omega, forcing_model="gust",
+                                   gust=gust_forcing(rs.WhiteheadCascade(1.0, 45.0), flow_angle_deg=0.5))
+    np.testing.assert_allclose(gust["blade_amplitude"], lib.blade_amplitude, rtol=1e-9)   # the same fit
+    with pytest.raises(SystemExit) as stop:                # argparse: the unknown forcing name, exit status 2
+        cli.main(["forced", "--forcing", "unsteady"])
+    assert stop.value.code == 2 and "--forcing" in capsys.readouterr()[1]
+
+
+def test_config_forcing_keys(tmp_path):
+    from rotor_ss.app.config import ConfigError, default_case, example_toml, load_case
+    assert 'forcing = "quasi-steady"' in example_toml() and "flow_angle_deg = 1.0" in example_toml()
+    case = default_case()
+    assert case["forced.forcing"] == "quasi-steady" and case["forced.flow_angle_deg"] == 1.0
+    np.savez(tmp_path / "x.npz", k=np.linspace(0, 1, 3), beta_deg=np.array([0.0, 180.0]),
+             A=np.zeros((3, 2, 2, 2), complex))
+    path = tmp_path / "rotor.toml"
+    path.write_text('[forced]\nforcing = "gust"\nflow_angle_deg = 2.0\n')
+    case = load_case(path)
+    assert case["forced.forcing"] == "gust" and case["forced.flow_angle_deg"] == 2.0
+    for text, key in (('[forced]\nforcing = "wake"\n', "forced.forcing"),
+                      ("[forced]\nflow_angle_deg = nan\n", "forced.flow_angle_deg"),
+                      ("[forced]\nflow_angle_deg = -1.0\n", "forced.flow_angle_deg"),
+                      ('[aero]\nmodel = "table"\nfile = "x.npz"\n[forced]\nforcing = "gust"\n', "forced.forcing")):
+        path.write_text(text)
+        with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
+            load_case(path)
+
+
+def test_quasi_steady_map_plot_draws_the_4_2_line(cascade45):
+    import control
+
+    from rotor_ss import plot
+    plot.use_agg()
+    m = quasi_steady_map(cascade45, 9, np.arange(1, 5), np.geomspace(3, 60, 6))
+    cplt = m.plot()
+    assert isinstance(cplt, control.ControlPlot)
+    line = [ln for ln in cplt.axes[0, 0].get_lines() if "(4-2)" in str(ln.get_label())][0]
+    np.testing.assert_allclose(line.get_xdata(), 20 * np.arange(1, 5) / np.pi)
+    plot._plt().close(cplt.figure)

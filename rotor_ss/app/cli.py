@@ -39,7 +39,7 @@ import warnings
 
 import numpy as np
 
-from .output import AtomicDirectory, check_writable
+from .output import AtomicDirectory
 
 __all__ = ["main", "build_parser"]
 
@@ -113,11 +113,7 @@ _CASE_OPTIONS = {  # argparse dest -> (dotted config key, option text)
 
 
 def _case(args, extra=None):
-    """The validated case: defaults, then ``--config FILE``, then the command-line options (and a figure's
-    folder checked writable before any work)."""
-    figure = getattr(args, "figure", None)
-    if figure:
-        check_writable(pathlib.Path(figure).parent)
+    """The validated case: defaults, then ``--config FILE``, then the command-line options."""
     from .config import default_case, load_case
     case = load_case(args.config) if getattr(args, "config", None) else default_case()
     changes, labels = {}, {}
@@ -214,8 +210,6 @@ def _demo(args):
     from .. import plot
     from ..data.thesis_tables import SECTION_3_3, table_11_arrays
     t0 = time.perf_counter()
-    if not args.no_figures:
-        check_writable(args.out)                      # before the work, not after it
     case = _case(args)
     level = case["mistuning.level"]
     fit = case.fit()
@@ -477,11 +471,17 @@ def _forced(args):
                         "u_bar": ("forced.u_bar", "--u-bar"),
                         "omega_min": ("forced.omega_min", "--omega-min"),
                         "omega_max": ("forced.omega_max", "--omega-max"),
-                        "points": ("forced.points", "--points")})
+                        "points": ("forced.points", "--points"),
+                        "forcing": ("forced.forcing", "--forcing"),
+                        "flow_angle_deg": ("forced.flow_angle_deg", "--flow-angle-deg")})
     rotor, fit = case.rotor(), case.fit()
     n, u = case["forced.engine_order"], case["forced.u_bar"]
     omega = np.linspace(case["forced.omega_min"], case["forced.omega_max"], case["forced.points"])
-    resp = rs.engine_order_response(rotor, fit, u, n, omega)
+    model = case["forced.forcing"]
+    forcing = {"forcing_model": model}
+    if model == "gust":
+        forcing["gust"] = rs.gust_forcing(case.aero(), flow_angle_deg=case["forced.flow_angle_deg"])
+    resp = rs.engine_order_response(rotor, fit, u, n, omega, **forcing)
     w_p, a_p, j_p = resp.peak()
     try:
         hp = resp.half_power_damping()
@@ -491,7 +491,7 @@ def _forced(args):
         hp_error = None
     amp = None
     if not rotor.is_tuned:
-        tuned = rs.engine_order_response(case.tuned_rotor(), fit, u, n, omega)
+        tuned = rs.engine_order_response(case.tuned_rotor(), fit, u, n, omega, **forcing)
         amp = a_p / tuned.peak()[1]
     if args.figure:
         from .. import plot
@@ -504,7 +504,9 @@ def _forced(args):
                "direction": resp.direction, "omega": omega, "blade_amplitude": resp.blade_amplitude,
                "blade_phase_deg": np.rad2deg(resp.blade_phase),
                "peak": {"omega": w_p, "amplitude": a_p, "blade": int(j_p)},
-               "amplification": amp, "fit": _fit_info(fit)}
+               "amplification": amp, "fit": _fit_info(fit), "forcing_model": model}
+        if model == "gust":
+            out["flow_angle_deg"] = case["forced.flow_angle_deg"]
         if hp is not None:
             out["half_power_damping"] = hp.damping_ratio
             out["eigenvalue_damping"] = hp.eigenvalue_damping_ratio
@@ -515,7 +517,16 @@ def _forced(args):
     print(f"Engine-order forced response (thesis Chapter 4): {case.describe()}")
     print(f"  engine order n = {n} excites nodal diameter {resp.nodal_diameter} ({resp.direction} wave) of a tuned "
           f"rotor (4-11), (4-12); u_bar = {u:g}; {_fit_text(fit)}")
-    print(f"  largest response: |alpha| = {a_p:.5g} per unit forcing on blade {j_p} at omega / omega_0 = {w_p:.5f}")
+    if model == "gust":
+        k_p = w_p / u
+        print(f"  forcing: the wake / distortion of engine order {n} with the exact gust loads of the {case.describe_aero()}"
+              f" (docs/theory.md (W4)), flow-angle fluctuation {case['forced.flow_angle_deg']:g} deg; k = omega / u_bar "
+              f"= {k_p:.4g} at the peak (R / b = {n / k_p if k_p > 0 else float('inf'):.3g} with U = Omega R)")
+        unit = "for that gust"
+    else:
+        print("  forcing: quasi-steady engine-order moment f_bar = 1 (thesis (4-3)-(4-9))")
+        unit = "per unit forcing"
+    print(f"  largest response: |alpha| = {a_p:.5g} {unit} on blade {j_p} at omega / omega_0 = {w_p:.5f}")
     if hp is not None:
         print(f"  damping from the half-power points (4-15): {hp.damping_ratio:.5f}; eigenvalue damping of the "
               f"forced mode: {hp.eigenvalue_damping_ratio:.5f}")
@@ -567,8 +578,7 @@ def _impulse(args):
 # ------------------------------------------------------------------------------ reproduce
 def _reproduce(args):
     from .reproduce import reproduce
-    check_writable(args.out)
-    rep = reproduce(args.out, show_progress=None if not args.json else False, quick=args.quick)
+    rep = reproduce(args.out, show_progress=None if not args.json else False)
     summary = rep.summary()
     if args.json:
         _emit_json({"report": str(rep.report), "figures": list(rep.figures), "seconds": rep.seconds,
@@ -682,6 +692,12 @@ def build_parser():
     p.add_argument("--omega-min", type=float, metavar="W", help="lowest forcing frequency omega / omega_0 (default .9)")
     p.add_argument("--omega-max", type=float, metavar="W", help="highest forcing frequency (default 1.1)")
     p.add_argument("--points", type=int, metavar="M", help="number of forcing frequencies (default 400)")
+    p.add_argument("--forcing", choices=("quasi-steady", "gust"),
+                   help="quasi-steady engine-order moment f_bar = 1 (thesis (4-3)-(4-9), the default) or the wake / "
+                        "distortion of that engine order with the exact gust loads of the aero model at each "
+                        "frequency (docs/theory.md (W4))")
+    p.add_argument("--flow-angle-deg", type=float, metavar="DEG",
+                   help="gust amplitude for --forcing gust: flow-angle fluctuation w0 / U, degrees (default 1)")
     p.add_argument("--figure", metavar="PNG", help="write the Bode plot (Figures 16, 18) to this file")
     _add_case_options(p, flutter_range=False)
 
@@ -702,9 +718,6 @@ def build_parser():
             "comparisons.json and PNG figures in --out. Takes about a minute.")
     p.add_argument("--out", default="rotor_ss_reproduction", metavar="DIR",
                    help="output directory (default ./rotor_ss_reproduction; created)")
-    p.add_argument("--quick", action="store_true",
-                   help="draw the figures' curves on coarser grids (the same tables, compared numbers and "
-                        "figures, in about half the time)")
 
     p = add("config", _config, "print the documented configuration file, or check one",
             "Without options: print a TOML file with every key at its default and a comment in the documents' "

@@ -47,6 +47,8 @@ validates one.
     omega_min = 0.9              # forcing frequency range, omega / omega_0
     omega_max = 1.1
     points = 400
+    forcing = "quasi-steady"     # quasi-steady (thesis (4-3)-(4-9)) | gust (exact gust loads of [aero])
+    flow_angle_deg = 1.0         # gust amplitude: flow-angle fluctuation w0 / U, degrees (forcing "gust")
 
     [impulse]                    # impulse on one blade (Section 4.2, Figure 23)
     blade = 0
@@ -153,6 +155,11 @@ SCHEMA = {
         "omega_min": Key("float", 0.9, "lowest forcing frequency omega / omega_0", minimum=0.0, strict=True),
         "omega_max": Key("float", 1.1, "highest forcing frequency omega / omega_0", minimum=0.0, strict=True),
         "points": Key("int", 400, "number of forcing frequencies", minimum=2),
+        "forcing": Key("str", "quasi-steady", "quasi-steady (thesis (4-3)-(4-9), f_bar = 1) | gust (the wake or "
+                       "distortion of this engine order, exact gust loads of the [aero] model, docs/theory.md (W4))",
+                       choices=("quasi-steady", "gust")),
+        "flow_angle_deg": Key("float", 1.0, "gust amplitude: flow-angle fluctuation w0 / U at midchord, degrees "
+                              "(forcing 'gust')", minimum=0.0, strict=True),
     },
     "impulse": {
         "blade": Key("int", 0, "the blade that is struck", minimum=0),
@@ -637,6 +644,10 @@ def _build_checked(raw, source, lines, path, overrides):
     if fo["omega_max"] <= fo["omega_min"]:
         raise ConfigError(f"key 'forced.omega_max' must exceed forced.omega_min = {fo['omega_min']:g}; got "
                           f"{fo['omega_max']:g}", **where("forced", "omega_max"))
+    if fo["forcing"] == "gust" and a["model"] == "table":
+        raise ConfigError("key 'forced.forcing' = 'gust' needs gust loads, which a coefficient table (aero.model = "
+                          "'table') does not carry; use aero.model 'whitehead' or 'theodorsen' (Sears)",
+                          **where("forced", "forcing"))
     return Case(values=values, source=source, raw={t: dict(v) for t, v in raw.items()}, lines=dict(lines))
 
 
