@@ -46,6 +46,7 @@ import control
 import numpy as np
 from scipy import optimize
 
+from ._frozen import freeze
 from ._validate import check_fit, check_omega_0, check_rotor, check_u_bar, choice, integer, positive_scalar, \
     real_array
 from ._warnings import ConvergenceWarning, FitRangeWarning
@@ -103,9 +104,8 @@ class GustTransient:
 
     def __post_init__(self):
         for name in ("beta", "C", "C_tilde", "D", "D_tilde", "g", "max_error_per_beta"):
-            value = np.array(getattr(self, name), dtype=float)
-            value.setflags(write=False)
-            object.__setattr__(self, name, value)
+            object.__setattr__(self, name, np.array(getattr(self, name), dtype=float))   # own copies
+        freeze(self)                                  # read-only arrays, info a read-only mapping
 
     @property
     def n_beta(self):

@@ -49,6 +49,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._frozen import freeze
 from ._validate import choice, integer, positive_scalar, real_array
 from .aero.base import check_axis, require_gust_model
 from .multiblade import aliased_nodal_diameter
@@ -383,9 +384,8 @@ class QuasiSteadyMap:
 
     def __post_init__(self):
         for name in ("engine_order", "radius_over_semichord", "ratio", "k", "interblade_phase", "nodal_diameter"):
-            value = np.array(getattr(self, name))           # own read-only copies
-            value.setflags(write=False)
-            object.__setattr__(self, name, value)
+            object.__setattr__(self, name, np.array(getattr(self, name)))   # own copies
+        freeze(self)                                                          # read-only
 
     @property
     def magnitude(self):

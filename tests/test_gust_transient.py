@@ -38,6 +38,10 @@ def test_fit_error_is_small_and_stated(gust_fit):
     assert err == pytest.approx(gust_fit.max_error, rel=1e-9)
     np.testing.assert_allclose(fp[:, 0], gust_fit.info["exact_plus"][:, 0], atol=1e-13)
     assert np.all(gust_fit.g > 0)
+    with pytest.raises(ValueError):
+        gust_fit.C[0, 0, 0] = 1.0                                  # a result is read-only
+    with pytest.raises(TypeError):
+        gust_fit.info["k"] = None
 
 
 def test_leading_edge_reference_is_what_makes_the_fit_work(cascade45, gust_fit):
