@@ -91,11 +91,14 @@ def use_agg():
         matplotlib.use("Agg")
 
 
-def save(cplt, path, dpi=110):
-    """Save the figure of a ControlPlot (or a matplotlib figure) as PNG and close it; returns the path."""
+def save(cplt, path, dpi=110, tight=True):
+    """Save the figure of a ControlPlot (or a matplotlib figure) as PNG and close it; returns the path.
+
+    ``tight`` crops to the drawn extent (legends outside the axes included; it draws the figure twice).
+    """
     plt = _plt()
     fig = getattr(cplt, "figure", cplt)
-    fig.savefig(path, dpi=dpi, bbox_inches="tight")
+    fig.savefig(path, dpi=dpi, bbox_inches="tight" if tight else None)
     plt.close(fig)
     return path
 

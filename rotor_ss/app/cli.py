@@ -39,7 +39,7 @@ import warnings
 
 import numpy as np
 
-from .output import AtomicDirectory
+from .output import AtomicDirectory, check_writable
 
 __all__ = ["main", "build_parser"]
 
@@ -113,7 +113,11 @@ _CASE_OPTIONS = {  # argparse dest -> (dotted config key, option text)
 
 
 def _case(args, extra=None):
-    """The validated case: defaults, then ``--config FILE``, then the command-line options."""
+    """The validated case: defaults, then ``--config FILE``, then the command-line options (and a figure's
+    folder checked writable before any work)."""
+    figure = getattr(args, "figure", None)
+    if figure:
+        check_writable(pathlib.Path(figure).parent)
     from .config import default_case, load_case
     case = load_case(args.config) if getattr(args, "config", None) else default_case()
     changes, labels = {}, {}
@@ -210,6 +214,8 @@ def _demo(args):
     from .. import plot
     from ..data.thesis_tables import SECTION_3_3, table_11_arrays
     t0 = time.perf_counter()
+    if not args.no_figures:
+        check_writable(args.out)                      # before the work, not after it
     case = _case(args)
     level = case["mistuning.level"]
     fit = case.fit()
@@ -578,7 +584,8 @@ def _impulse(args):
 # ------------------------------------------------------------------------------ reproduce
 def _reproduce(args):
     from .reproduce import reproduce
-    rep = reproduce(args.out, show_progress=None if not args.json else False)
+    check_writable(args.out)
+    rep = reproduce(args.out, show_progress=None if not args.json else False, quick=args.quick)
     summary = rep.summary()
     if args.json:
         _emit_json({"report": str(rep.report), "figures": list(rep.figures), "seconds": rep.seconds,
@@ -718,6 +725,9 @@ def build_parser():
             "comparisons.json and PNG figures in --out. Takes about a minute.")
     p.add_argument("--out", default="rotor_ss_reproduction", metavar="DIR",
                    help="output directory (default ./rotor_ss_reproduction; created)")
+    p.add_argument("--quick", action="store_true",
+                   help="draw the figures' curves on coarser grids (the same tables, compared numbers and "
+                        "figures, in about half the time)")
 
     p = add("config", _config, "print the documented configuration file, or check one",
             "Without options: print a TOML file with every key at its default and a comment in the documents' "
