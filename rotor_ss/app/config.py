@@ -109,9 +109,16 @@ class Key:
     example: object = None      # a value to show for an optional key (the printed file, error messages)
 
 
+# Hard bounds of sizes (beyond them no job can run on any machine; rotor_ss.app.limits judges the work of
+# what lies within them before a job starts).
+MAX_BLADES = 10_000
+MAX_POINTS = 10_000_000
+MAX_DIGITS = 100               # digits of a number in a rotor file (a 5000-digit integer is a mistake)
+MAX_NESTING = 50               # nesting depth of brackets in a rotor file
+
 SCHEMA = {
     "rotor": {
-        "blades": Key("int", 9, "N, number of blades", minimum=1),
+        "blades": Key("int", 9, "N, number of blades", minimum=1, maximum=MAX_BLADES),
         "inertia_ratio": Key("floats", 86.2, "nu = I_alpha / (pi rho b^4); mu r_alpha^2 for bending-torsion blades",
                              minimum=0.0, strict=True),
         "frequency_ratio": Key("floats", 1.0, "gamma_j = omega_alpha_j / omega_0, one number or a list of N",
@@ -161,7 +168,7 @@ SCHEMA = {
         "u_bar": Key("float", 2.0, "reduced velocity of the forced response", minimum=0.0),
         "omega_min": Key("float", 0.9, "lowest forcing frequency omega / omega_0", minimum=0.0, strict=True),
         "omega_max": Key("float", 1.1, "highest forcing frequency omega / omega_0", minimum=0.0, strict=True),
-        "points": Key("int", 400, "number of forcing frequencies", minimum=2),
+        "points": Key("int", 400, "number of forcing frequencies", minimum=2, maximum=MAX_POINTS),
         "forcing": Key("str", "quasi-steady", "quasi-steady (thesis (4-3)-(4-9), f_bar = 1) | gust (the wake or "
                        "distortion of this engine order, exact gust loads of the [aero] model, docs/theory.md (W4))",
                        choices=("quasi-steady", "gust")),
@@ -173,7 +180,7 @@ SCHEMA = {
         "u_bar": Key("float", 2.0, "reduced velocity", minimum=0.0),
         "tau_max": Key("float", 600.0, "end of the simulation, nondimensional time omega_0 t",
                        minimum=0.0, strict=True),
-        "points": Key("int", 3000, "number of time points", minimum=2),
+        "points": Key("int", 3000, "number of time points", minimum=2, maximum=MAX_POINTS),
     },
 }
 
@@ -468,11 +475,37 @@ def default_case():
 
 def parse_case(text, path="<string>"):
     """Validate a TOML text and return the :class:`Case`; raises :class:`ConfigError`."""
+    _prescan(text, path)
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise _decode_error(exc, text, path) from None
+    except (ValueError, RecursionError, MemoryError) as exc:       # what the prescan did not foresee
+        raise ConfigError(f"not a usable TOML file ({type(exc).__name__}: {str(exc).splitlines()[0][:200]})",
+                          path=str(path)) from None
     return _build(raw, str(path), lines=key_lines(text), path=str(path))
+
+
+def _prescan(text, path):
+    """Refuse, with the file and line, what would make the TOML reader fail without a line: a number of more
+    than MAX_DIGITS digits (Python refuses integers beyond 4300 digits) and brackets nested deeper than
+    MAX_NESTING (the reader recurses)."""
+    depth = 0
+    for number, raw in enumerate(text.splitlines(), start=1):
+        line = _strip_strings(raw).split("#", 1)[0]
+        long = re.search(r"[0-9][0-9_]{%d,}" % MAX_DIGITS, line)
+        if long:
+            digits = sum(ch.isdigit() for ch in long.group(0))
+            raise ConfigError(f"a number of {digits} digits; at most {MAX_DIGITS} digits are read", path=str(path),
+                              line=number)
+        if depth == 0 and _HEADER.match(line) and not _KEY.match(line):
+            continue                                          # a [table] header, not a value
+        for ch in line:
+            depth += ch in "[{"
+            depth -= ch in "]}"
+            if depth > MAX_NESTING:
+                raise ConfigError(f"brackets nested deeper than {MAX_NESTING} levels", path=str(path), line=number)
+        depth = max(depth, 0)
 
 
 def load_case(path):
@@ -530,6 +563,11 @@ def _check_value(spec, dotted, value, where):
         if spec.choices and value not in spec.choices:
             fail("must be one of " + ", ".join(repr(c) for c in spec.choices))
         return value
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 1e300:
+        fail("is too large")
+    if isinstance(value, list) and any(isinstance(v, int) and not isinstance(v, bool) and abs(v) > 1e300
+                                       for v in value):
+        fail("holds a number too large")
     if spec.kind == "int":
         if isinstance(value, bool) or not isinstance(value, int):
             fail("must be an integer")
@@ -568,7 +606,8 @@ def _show(value):
         return "a table"
     if isinstance(value, bool):
         return "true" if value else "false"
-    return repr(value)
+    text = repr(value)
+    return text if len(text) <= 80 else text[:60] + f"... ({len(text)} characters)"
 
 
 def _build(raw, source, lines, path, overrides=None):
