@@ -27,21 +27,41 @@ Every subcommand takes ``--json`` (one JSON object on stdout) and most take
 :mod:`rotor_ss.config`); command-line options override the file. Errors print
 one line and exit with status 2; figures and reports are written only when
 the whole job succeeded.
+
+Exit status
+-----------
+0
+    The job succeeded (warnings, if any, qualify the result: one line each on stderr, and in the
+    ``warnings`` list of ``--json`` output).
+1
+    The job ran and printed its result, but a warning says the result is not a valid answer: a forced
+    response above the flutter speed (no steady state; ``"stable": false`` and the reason in ``--json``)
+    or a number that did not converge (a :class:`~rotor_ss.ConvergenceWarning`).
+2
+    An error (a bad option value, a bad rotor file, a job beyond the sane limits of time and memory
+    without ``--force``, an output that cannot be written): one line on stderr, nothing written.
+128 + signal
+    Interrupted: 130 (Ctrl-C, SIGINT), 143 (SIGTERM), 129 (SIGHUP); one line on stderr, nothing written.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
+import os
 import pathlib
+import signal
 import sys
+import threading
 import time
 import warnings
 
 import numpy as np
 
-from .output import AtomicDirectory, check_writable
+from . import limits
+from .output import AtomicDirectory, atomic_file, check_writable
 
 __all__ = ["main", "build_parser"]
 
@@ -50,6 +70,60 @@ DEFAULT_OUTPUT = "rotor_ss_output"
 
 class CommandError(Exception):
     """An error to report in one line (exit status 2)."""
+
+
+class UsageError(Exception):
+    """A bad option or option value found by argparse (one line, exit status 2)."""
+
+    def __init__(self, prog, message):
+        self.prog, self.message = prog, " ".join(str(message).split())
+        super().__init__(f"{prog}: error: {self.message}")
+
+
+class Interrupted(KeyboardInterrupt):
+    """SIGTERM or SIGHUP, raised where the job is so that its output is cleaned up like after Ctrl-C."""
+
+    def __init__(self, signum):
+        super().__init__(signum)
+        self.signum = signum
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse whose errors are one line (no usage block): raised as :class:`UsageError`."""
+
+    def error(self, message):
+        raise UsageError(self.prog, message)
+
+
+class _Run:
+    """What one run of a subcommand collects: its warnings, and the reason its result is not a valid answer."""
+
+    def __init__(self):
+        self.caught = []
+        self.invalid = None
+
+    def warnings(self):
+        """The distinct warnings, in order: [{"category": name, "message": one line}]."""
+        seen, out = set(), []
+        for w in self.caught:
+            if issubclass(w.category, _SILENT):
+                continue
+            item = (w.category.__name__, " ".join(str(w.message).split()))
+            if item not in seen:
+                seen.add(item)
+                out.append({"category": item[0], "message": item[1]})
+        return out
+
+    def status(self):
+        """0, or 1 when a warning says the result is not a valid answer (module docstring)."""
+        from .._warnings import ConvergenceWarning
+        if self.invalid or any(issubclass(w.category, ConvergenceWarning) for w in self.caught):
+            return 1
+        return 0
+
+
+_SILENT = (DeprecationWarning, PendingDeprecationWarning, ImportWarning, ResourceWarning)   # for developers
+_RUN = None                      # the run in progress (main sets it), read by _emit_json
 
 
 # ------------------------------------------------------------------------------ helpers
@@ -73,8 +147,22 @@ def _plain(o):
 
 
 def _emit_json(obj):
-    """Print one JSON object; strict JSON (a NaN becomes null, never the invalid token NaN)."""
+    """Print one JSON object; strict JSON (a NaN becomes null, never the invalid token NaN). It carries the
+    run's ``warnings`` (category and message; also printed on stderr)."""
+    obj = dict(obj)
+    if _RUN is not None:
+        obj["warnings"] = _RUN.warnings()
     print(json.dumps(_plain(obj), allow_nan=False))
+
+
+def _stability(poles, u_bar):
+    """(stable, reason): whether every pole of the blade row at ``u_bar`` decays (Re p < 0)."""
+    p = np.asarray(poles)
+    growth = float(p.real.max())
+    if growth > 1e-9 * max(1.0, float(np.abs(p).max())):
+        return False, (f"the blade row flutters at u_bar = {u_bar:g} (largest Re p = {growth:.3g} > 0): "
+                       "lower u_bar below the flutter speed")
+    return True, None
 
 
 def _use_agg():
@@ -82,14 +170,35 @@ def _use_agg():
     use_agg()
 
 
+def _figure_formats():
+    from matplotlib.backend_bases import FigureCanvasBase
+    return sorted(FigureCanvasBase.get_supported_filetypes())
+
+
+def _figure_path(text, option="--figure"):
+    """The file a figure option will write: its format checked before any work, '.png' added to a name
+    without one (what matplotlib writes; the command prints the path actually written)."""
+    path = pathlib.Path(text)
+    if text.endswith(("/", os.sep)) or path.is_dir() or path.name in ("", ".", ".."):
+        raise CommandError(f"{option} {text!r} is a directory; give a file name, e.g. {path / 'figure.png'}")
+    suffix = path.suffix.lower().lstrip(".")
+    if not suffix:
+        return str(path.with_name(path.name + ".png"))
+    formats = _figure_formats()
+    if suffix not in formats:
+        raise CommandError(f"{option} {text!r}: '.{suffix}' is not a figure format; use one of "
+                           + ", ".join("." + f for f in formats))
+    return str(path)
+
+
 def _write_figure(path, make):
-    """Draw a figure (``make()`` returns a ControlPlot) and write it to ``path`` atomically."""
+    """Draw a figure (``make()`` returns a ControlPlot) and write it to ``path`` atomically (its folders are
+    made only when it is written)."""
     from ..plot import save
-    path = pathlib.Path(path)
     _use_agg()
-    with AtomicDirectory(path.parent) as out:
-        save(make(), out.path(path.name))
-    return path
+    with atomic_file(path) as tmp:
+        save(make(), tmp)
+    return pathlib.Path(path)
 
 
 # ------------------------------------------------------------------------------ the case
@@ -129,7 +238,9 @@ def _case(args, extra=None):
         if value is not None:
             changes[key] = value
             labels[key] = label
-    return case.replace(changes, labels) if changes else case
+    case = case.replace(changes, labels) if changes else case
+    limits.check(limits.estimate(getattr(args, "command", None), case, args), getattr(args, "force", False))
+    return case
 
 
 def _add_case_options(p, structure=True, pattern=True, fit=True, flutter_range=True,
@@ -490,13 +601,17 @@ def _forced(args):
     if model == "gust":
         forcing["gust"] = rs.gust_forcing(case.aero(), flow_angle_deg=case["forced.flow_angle_deg"])
     resp = rs.engine_order_response(rotor, fit, u, n, omega, **forcing)
+    stable, unstable_reason = _stability(resp.poles, u)
     w_p, a_p, j_p = resp.peak()
-    try:
-        hp = resp.half_power_damping()
-    except ValueError as exc:
-        hp, hp_error = None, str(exc)
+    hp, hp_error = None, None
+    if not stable:                  # above the flutter speed the harmonic response is no steady state
+        _RUN.invalid = unstable_reason
+        hp_error = "no steady state: " + unstable_reason
     else:
-        hp_error = None
+        try:
+            hp = resp.half_power_damping()
+        except ValueError as exc:
+            hp_error = str(exc)
     amp = None
     if not rotor.is_tuned:
         tuned = rs.engine_order_response(case.tuned_rotor(), fit, u, n, omega, **forcing)
@@ -512,7 +627,8 @@ def _forced(args):
                "direction": resp.direction, "omega": omega, "blade_amplitude": resp.blade_amplitude,
                "blade_phase_deg": np.rad2deg(resp.blade_phase),
                "peak": {"omega": w_p, "amplitude": a_p, "blade": int(j_p)},
-               "amplification": amp, "fit": _fit_info(fit), "forcing_model": model}
+               "amplification": amp, "fit": _fit_info(fit), "forcing_model": model,
+               "stable": stable, "unstable_reason": unstable_reason}
         if model == "gust":
             out["flow_angle_deg"] = case["forced.flow_angle_deg"]
         if hp is not None:
@@ -534,6 +650,8 @@ def _forced(args):
     else:
         print("  forcing: quasi-steady engine-order moment f_bar = 1 (thesis (4-3)-(4-9))")
         unit = "per unit forcing"
+    if not stable:
+        print(f"  NOT A STEADY STATE: {unstable_reason}; the numbers below are the formal harmonic solution")
     print(f"  largest response: |alpha| = {a_p:.5g} {unit} on blade {j_p} at omega / omega_0 = {w_p:.5f}")
     if hp is not None:
         print(f"  damping from the half-power points (4-15): {hp.damping_ratio:.5f}; eigenvalue damping of the "
@@ -561,13 +679,18 @@ def _impulse(args):
     peak = env.max(axis=1)
     when = tau[np.argmax(env, axis=1)]
     decay = float(resp.least_damped_rate)
+    stable = decay > 0
+    unstable_reason = None if stable else (f"the blade row flutters at u_bar = {u:g}: the response grows "
+                                           f"(slowest decay rate {decay:.3g} <= 0)")
+    if not stable:
+        warnings.warn(unstable_reason, RuntimeWarning, stacklevel=1)
     if args.figure:
         from .. import plot
         _write_figure(args.figure, lambda: plot.impulse_plot(resp, title=f"impulse on blade {blade}, u_bar = {u:g}"))
     if args.json:
         out = {"case": case.describe(), "blade": blade, "u_bar": u, "tau": tau, "outputs": list(resp.output_labels),
                "alpha": y, "envelope_peak": peak, "envelope_peak_time": when, "decay_rate": decay,
-               "fit": _fit_info(fit)}
+               "fit": _fit_info(fit), "stable": stable, "unstable_reason": unstable_reason}
         if args.figure:
             out["figure"] = str(args.figure)
         _emit_json(out)
@@ -682,9 +805,8 @@ def _map(args):
         title = f"{case.describe()}: flutter map ({route})"
         _write_figure(args.figure, lambda: fmap.plot(field=m["field"], title=title))
     if args.csv:
-        path = pathlib.Path(args.csv)
-        with AtomicDirectory(path.parent) as out:
-            fmap.to_csv(out.path(path.name))
+        with atomic_file(args.csv) as tmp:
+            fmap.to_csv(tmp)
     if args.json:
         out = fmap.to_dict()
         out.update({"case": case.describe(), "seconds": seconds})
@@ -745,7 +867,7 @@ axis as a fraction of the chord aft of the leading edge. Exit status 2 on any er
 def build_parser():
     """The argparse parser of ``rotor-ss`` (every subcommand and option)."""
     fmt = argparse.RawDescriptionHelpFormatter
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="rotor-ss", formatter_class=fmt, epilog=_EPILOG,
         description="Flutter and forced response of tuned and mistuned blade rows: the standing-wave method of the "
                     "thesis report 'Flutter and forced response of mistuned rotors using standing wave analysis' "
@@ -757,6 +879,11 @@ def build_parser():
     def add(name, func, help_, description):
         p = sub.add_parser(name, help=help_, description=description, formatter_class=fmt, epilog=_EPILOG)
         p.add_argument("--json", action="store_true", help="print one JSON object (machine-readable) instead of text")
+        if name not in ("config", "reproduce", "map"):
+            p.add_argument("--force", action="store_true",
+                           help=f"run a job estimated beyond {limits.SOFT_SECONDS:g} s or "
+                                f"{limits.SOFT_BYTES / 1e9:g} GB (refused otherwise; one that cannot fit in memory "
+                                "is refused anyway)")
         p.set_defaults(func=func)
         return p
 
@@ -896,30 +1023,97 @@ def _add_map_parser(add):
     g.add_argument("--u-max", dest="u_bar_max", type=float, metavar="U", help="upper end of the u_bar search")
 
 
+@contextlib.contextmanager
+def _signals_as_exceptions():
+    """SIGTERM and SIGHUP raise :class:`Interrupted` (and SIGINT KeyboardInterrupt) where the job is, once:
+    the output's ``with`` blocks then remove what they had written, and a second signal does not cut that
+    cleanup short. The previous handlers come back afterwards (main may run inside another program)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    fired = []
+
+    def handler(signum, frame):
+        if fired:                       # already stopping: let the cleanup finish
+            return
+        fired.append(signum)
+        if signum == signal.SIGINT:
+            raise KeyboardInterrupt
+        raise Interrupted(signum)
+    previous = {}
+    for name in ("SIGTERM", "SIGHUP", "SIGINT"):
+        sig = getattr(signal, name, None)
+        if sig is None:
+            continue
+        current = signal.getsignal(sig)
+        if sig == signal.SIGINT and current is not signal.default_int_handler:
+            continue                    # someone else (a debugger, a test runner) handles Ctrl-C
+        previous[sig] = signal.signal(sig, handler)
+    try:
+        yield
+    finally:
+        for sig, old in previous.items():
+            signal.signal(sig, old)
+
+
+def _prepare_outputs(args):
+    """Check the output options before any work: a figure's format and folder, a table's folder."""
+    if getattr(args, "figure", None):
+        args.figure = _figure_path(args.figure)
+        check_writable(pathlib.Path(args.figure).parent)
+    if getattr(args, "csv", None):
+        if pathlib.Path(args.csv).is_dir():
+            raise CommandError(f"--csv {args.csv!r} is a directory; give a file name")
+        check_writable(pathlib.Path(args.csv).parent)
+
+
 def main(argv=None):
-    """Run ``rotor-ss``; returns the exit status (0 success, 2 any error)."""
+    """Run ``rotor-ss``; returns the exit status (module docstring: 0 success, 1 an invalid result that
+    was printed, 2 any error, 128 + signal number when interrupted)."""
+    global _RUN
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except UsageError as exc:
+        print(f"{exc.prog}: error: {exc.message} (see '{exc.prog} --help')", file=sys.stderr)
+        return 2
     if args.command is None:
         parser.print_help()
         return 2
-    from .._warnings import FitRangeWarning
+    name = f"rotor-ss {args.command}"
+    run, _RUN = _RUN, _Run()
     try:
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always", FitRangeWarning)
-            status = args.func(args)
-        seen = set()
-        for w in caught:
-            text = str(w.message)
-            if issubclass(w.category, FitRangeWarning) and text not in seen:
-                seen.add(text)
-                print(f"rotor-ss {args.command}: warning: {text}", file=sys.stderr)
-        return status
+        with _signals_as_exceptions():
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                _RUN.caught = caught
+                _prepare_outputs(args)
+                status = args.func(args)
+        for w in _RUN.warnings():
+            print(f"{name}: warning: {w['category']}: {w['message']}", file=sys.stderr)
+        return max(status or 0, _RUN.status())
     except BrokenPipeError:  # e.g. 'rotor-ss config | head'
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())   # no second error at exit
         return 0
-    except (CommandError, ValueError, TypeError, OSError) as exc:   # ConfigError is a ValueError
-        print(f"rotor-ss {args.command}: error: {exc}", file=sys.stderr)
+    except KeyboardInterrupt as exc:                   # Ctrl-C, or SIGTERM / SIGHUP (Interrupted)
+        signum = getattr(exc, "signum", signal.SIGINT)
+        print(f"{name}: interrupted ({signal.Signals(signum).name}); no output written", file=sys.stderr)
+        return 128 + int(signum)
+    except (CommandError, ValueError, TypeError, OSError, ArithmeticError) as exc:   # ConfigError is a ValueError
+        print(f"{name}: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
+    except (RecursionError, MemoryError) as exc:
+        print(f"{name}: error: the job is too large ({type(exc).__name__}); make it smaller", file=sys.stderr)
+        return 2
+    except Exception as exc:                           # a bug: still one line (ROTOR_SS_TRACEBACK=1 shows it)
+        if os.environ.get("ROTOR_SS_TRACEBACK"):
+            raise
+        print(f"{name}: internal error: {type(exc).__name__}: {' '.join(str(exc).split())} (please report it; "
+              "ROTOR_SS_TRACEBACK=1 shows the traceback)", file=sys.stderr)
+        return 2
+    finally:
+        _RUN = run
 
 
 if __name__ == "__main__":
