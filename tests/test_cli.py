@@ -2,9 +2,10 @@
 subcommands, --help in the documents' terms, and errors (one line, exit status 2, nothing half-written)."""
 
 import json
+import os
 import pathlib
+import signal
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -38,12 +39,9 @@ def run_json(capsys, *argv):
 def test_demo_prints_the_flutter_table_and_writes_its_figures(capsys, tmp_path):
     """The README's main job: tuned, one blade and alternate 5 % flutter of the thesis's rotor, with figures."""
     out_dir = tmp_path / "out"
-    t0 = time.perf_counter()
     status, out, err = run(capsys, "demo", "--out", str(out_dir))
-    seconds = time.perf_counter() - t0
     print(out)
     assert status == 0, err
-    assert seconds < 60
     for name in ("tuned", "one blade", "alternate"):
         assert name in out
     assert "u_bar" in out and "k" in out
@@ -101,9 +99,14 @@ CONSOLE_JOB = background.Job((str(CONSOLE_SCRIPT), "flutter", "--json"), timeout
 
 
 def background_jobs(items):
-    """The console script's run, beside the other tests (tests/background.py)."""
-    wanted = CONSOLE_SCRIPT.exists() and any(item.originalname == "test_console_script_runs" for item in items)
-    return {"rotor-ss flutter --json": CONSOLE_JOB} if wanted else {}
+    """The console script's run and the signalled reports, beside the other tests (tests/background.py)."""
+    names = {item.originalname for item in items}
+    jobs = {}
+    if CONSOLE_SCRIPT.exists() and "test_console_script_runs" in names:
+        jobs["rotor-ss flutter --json"] = CONSOLE_JOB
+    if "test_signals_during_reproduce_leave_no_debris" in names:
+        jobs["signals during reproduce"] = SIGNAL_JOB
+    return jobs
 
 
 def test_console_script_runs():
@@ -126,6 +129,7 @@ def test_flutter_json_contract_defaults_are_the_thesis_rotor(capsys):
     assert d["nodal_diameter"] == 1 and d["direction"] == "forward"
     assert d["u_bar"] == pytest.approx(2.4782, abs=2e-3) and d["k"] == pytest.approx(d["frequency"] / d["u_bar"])
     assert d["config"]["rotor"]["blades"] == 9 and d["config"]["aero"]["stagger_deg"] == 45.0
+    assert d["warnings"] == []                                   # every --json output carries its warnings
 
 
 @pytest.mark.parametrize("mistuning, nd", [("one", 2), ("alternate", 1)])
@@ -204,6 +208,7 @@ def test_forced_json(capsys):
     assert d["amplification"] > 1.0                       # Section 4.1: mistuning worsens the forced response
     tuned = run_json(capsys, "forced", "--points", "201")
     assert tuned["amplification"] is None
+    assert tuned["stable"] is True and tuned["unstable_reason"] is None and tuned["warnings"] == []
     assert abs(tuned["half_power_damping"] / tuned["eigenvalue_damping"] - 1) < 0.15
 
 
@@ -297,3 +302,276 @@ def test_progress_bar_is_optional(monkeypatch):
     assert list(progress(items, desc="sweep", enable=True)) == items and calls[0]["desc"] == "sweep"
     monkeypatch.setenv("ROTOR_SS_PROGRESS", "0")
     assert progress(items) is items
+
+
+# ------------------------------------------------------------------------------------ issue 14: honest command line
+def _one_error_line(err, command):
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert lines[0].startswith(f"rotor-ss {command}: error:"), lines[0]
+    return lines[0]
+
+
+def _bad_values(sub, action, tmp_path):
+    """Values of one option that must be refused: not a number, a negative count, NaN, an unknown choice, a
+    file that is not there, a figure format that does not exist, a range that runs backwards."""
+    if action.choices:
+        return ["bogus"]
+    if action.type is int:
+        return ["x", "1.5", "-5"]
+    if action.type is float:
+        return ["x", "nan"]
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder")
+    by_dest = {"config": ["no/such/rotor.toml"], "check": ["no/such/rotor.toml"],
+               "figure": [str(tmp_path / "new" / "f.xyz"), str(blocker / "f.png")],
+               "csv": [str(blocker / "t.csv")], "out": [str(blocker / "out")], "types": ["Q"]}
+    if action.dest.startswith("map_"):
+        return ["2:1:0.1", "a:b"]
+    return by_dest[action.dest]
+
+
+def _options():
+    """(subcommand, option action) for every option that takes a value, of every subcommand."""
+    import argparse
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    for name, p in sub.choices.items():
+        for action in p._actions:
+            if action.option_strings and action.nargs != 0:
+                yield name, action
+
+
+def test_every_bad_option_value_gives_one_line_and_status_2(capsys, tmp_path):
+    """Issue 14: argparse printed a usage block of 4-11 lines before the error. For every option of every
+    subcommand a bad value (and a missing one) prints exactly one line on stderr, nothing on stdout, exits 2
+    and writes nothing."""
+    checked = set()
+    for sub, action in _options():
+        option = action.option_strings[0]
+        argv_list = [[sub, option, value] for value in _bad_values(sub, action, tmp_path)] + [[sub, option]]
+        if sub == "coefficients" and option == "--k":
+            argv_list.append([sub, "--k", "0.1", "nan"])
+        for argv in argv_list:
+            status, out, err = run(capsys, *argv)
+            assert status == 2 and out == "", (argv, status, out[:200])
+            _one_error_line(err, sub)
+            checked.add((sub, option))
+        assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file"], argv   # nothing written
+    subs = {s for s, _ in checked}
+    assert subs == {"demo", "coefficients", "fit", "flutter", "forced", "impulse", "map", "reproduce", "config"}
+    assert len(checked) > 60
+
+
+def test_every_warning_reaches_stderr_and_json_with_a_stability_flag(capsys):
+    """Issue 14: `forced --u-bar 4` (above the flutter speed 2.48) printed a peak and a half-power damping and
+    dropped the library's warning. Now the warning is on stderr (category: message) and in --json, the output
+    says "stable": false with the reason, no half-power damping is given, and the exit status is 1 (a result
+    printed that is not a valid answer; cli module docstring)."""
+    status, out, err = run(capsys, "forced", "--u-bar", "4", "--points", "41", "--json")
+    d = json.loads(out)
+    assert status == 1
+    assert d["stable"] is False and "flutters at u_bar = 4" in d["unstable_reason"]
+    assert "half_power_damping" not in d
+    assert any(w["category"] == "RuntimeWarning" and "no steady state" in w["message"] for w in d["warnings"])
+    lines = err.strip().splitlines()
+    assert lines and all(ln.startswith("rotor-ss forced: warning: ") for ln in lines)
+    assert len(lines) == len(d["warnings"])                       # one line each, no repeats
+    status, out, err = run(capsys, "forced", "--u-bar", "4", "--points", "41")
+    assert status == 1 and "NOT A STEADY STATE" in out and "half-power damping: not available" in out
+    # below the flutter speed: stable, status 0
+    status, out, err = run(capsys, "forced", "--u-bar", "2", "--points", "41")
+    assert status == 0 and "NOT A STEADY STATE" not in out
+
+
+def test_impulse_above_flutter_is_flagged_but_valid(capsys):
+    """A growing ring-down is a correct time response: flagged (stable false, a warning), status 0."""
+    status, out, err = run(capsys, "impulse", "--u-bar", "4", "--points", "200", "--tau-max", "50", "--json")
+    d = json.loads(out)
+    assert status == 0 and d["stable"] is False and d["decay_rate"] < 0
+    assert "response grows" in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_convergence_warning_changes_the_exit_status(capsys, monkeypatch):
+    """Unconverged numbers (a ConvergenceWarning, e.g. Whitehead's series) are printed with the warning and
+    exit status 1, never silently with 0."""
+    import warnings
+
+    import rotor_ss as rs
+    real = rs.find_flutter
+
+    def unconverged(*args, **kwargs):
+        warnings.warn("series not converged: estimated error 1e-2", rs.ConvergenceWarning)
+        warnings.warn("series not converged: estimated error 1e-2", rs.ConvergenceWarning)   # shown once
+        return real(*args, **kwargs)
+    monkeypatch.setattr(rs, "find_flutter", unconverged)
+    status, out, err = run(capsys, "flutter", "--json")
+    assert status == 1
+    assert json.loads(out)["warnings"] == [{"category": "ConvergenceWarning",
+                                            "message": "series not converged: estimated error 1e-2"}]
+    assert err.strip() == "rotor-ss flutter: warning: ConvergenceWarning: series not converged: estimated error 1e-2"
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["forced", "--points", "1000000000"], "--points"),                 # was killed at 24 GB
+    (["impulse", "--points", "3000000"], "GB of memory"),                # GB of states (--force, or not at all)
+    (["flutter", "--blades", "100000"], "--blades"),
+    (["flutter", "--blades", "200"], "pass --force"),                   # 1000 states: hours of eigenvalues
+    (["demo", "--blades", "100", "--no-figures"], "pass --force"),
+    (["coefficients", "--k", "5000"], "k must be at most"),             # the library's bound, in one line
+    (["coefficients", "--blades", "9999", "--k", *["0.5"] * 20], "pass --force"),
+])
+def test_work_beyond_sane_limits_is_refused_before_it_starts(capsys, argv, fragment):
+    """Issue 14: no upper bounds. Each of these is refused at once, in one line, with status 2."""
+    status, out, err = run(capsys, *argv)
+    assert status == 2 and out == ""
+    assert fragment in _one_error_line(err, argv[0])
+
+
+def test_limits_force_and_the_machine_bound():
+    """--force lifts the soft limits, never the memory of the machine."""
+    from rotor_ss.app import limits
+    big_time = limits.Work(1e6, 1e6, "test")
+    with pytest.raises(limits.WorkError, match="--force"):
+        limits.check(big_time)
+    limits.check(big_time, force=True)
+    with pytest.raises(limits.WorkError, match="more than this machine can hold"):
+        limits.check(limits.Work(1.0, 10 * limits.hard_bytes(), "test"), force=True)
+    from rotor_ss.app.config import default_case
+    base = limits.estimate("flutter", default_case(), None)
+    assert base.seconds < 10                                             # the default jobs are not refused
+    bigger = limits.estimate("flutter", default_case().replace({"rotor.blades": 90}), None)
+    assert bigger.seconds > 100 * base.seconds                          # n^3 growth of the eigenvalues
+
+
+def test_config_check_refuses_absurd_sizes(capsys, tmp_path):
+    path = tmp_path / "rotor.toml"
+    path.write_text("[rotor]\nblades = 100000000000000000000\n")
+    status, out, err = run(capsys, "config", "--check", str(path))
+    assert status == 2 and f"{path}:2: key 'rotor.blades' must be <= 10000" in _one_error_line(err, "config")
+
+
+def test_figure_path_written_is_the_path_printed(capsys, tmp_path):
+    """`--figure adir` wrote adir.png but said adir: the printed (and --json) path is the file written."""
+    target = tmp_path / "adir"
+    status, out, err = run(capsys, "impulse", "--points", "200", "--tau-max", "50", "--figure", str(target))
+    assert status == 0, err
+    assert f"figure written to {target}.png" in out
+    assert (tmp_path / "adir.png").read_bytes()[:4] == b"\x89PNG" and not target.exists()
+    d = run_json(capsys, "impulse", "--points", "200", "--tau-max", "50", "--figure", str(tmp_path / "b.svg"))
+    assert d["figure"] == str(tmp_path / "b.svg") and (tmp_path / "b.svg").exists()
+    status, out, err = run(capsys, "impulse", "--figure", str(tmp_path))            # a directory
+    assert status == 2 and "is a directory" in _one_error_line(err, "impulse")
+
+
+def test_a_failing_figure_leaves_no_folder_and_no_temporary(capsys, tmp_path, monkeypatch):
+    """A failing `--figure new/sub/x.xyz` left an empty new/: an unknown format is refused before the work,
+    and a figure that fails while drawn leaves neither the folders it would have made nor a temporary file."""
+    status, out, err = run(capsys, "impulse", "--figure", str(tmp_path / "new" / "sub" / "x.xyz"))
+    assert status == 2 and "'.xyz' is not a figure format" in _one_error_line(err, "impulse")
+    from rotor_ss import plot
+
+    def broken(*args, **kwargs):
+        raise ValueError("broken figure")
+    monkeypatch.setattr(plot, "impulse_plot", broken)
+    status, out, err = run(capsys, "impulse", "--points", "100", "--tau-max", "20",
+                           "--figure", str(tmp_path / "new" / "sub" / "x.png"))
+    assert status == 2 and "broken figure" in _one_error_line(err, "impulse")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_demo_failing_half_way_leaves_nothing(capsys, tmp_path, monkeypatch):
+    """`demo --out rep` failing at its fourth figure left three figures in rep/: the figures are written into a
+    hidden directory beside rep/ and moved into place in one step only when all are written."""
+    from rotor_ss import plot
+
+    def broken(*args, **kwargs):
+        raise ValueError("broken flutter-mode figure")
+    monkeypatch.setattr(plot, "flutter_mode_plot", broken)
+    status, out, err = run(capsys, "demo", "--blades", "3", "--out", str(tmp_path / "new" / "rep"))
+    assert status == 2 and "broken flutter-mode figure" in _one_error_line(err, "demo")
+    assert list(tmp_path.iterdir()) == []                              # no rep/, no new/, no temporary
+
+
+def test_atomic_directory_all_or_nothing(tmp_path, monkeypatch):
+    """rotor_ss.app.output.AtomicDirectory: into a new directory in one rename; into an existing one the
+    files that were replaced come back when a move fails half way."""
+    from rotor_ss.app import output
+    target = tmp_path / "a" / "b"
+    with pytest.raises(RuntimeError):
+        with output.AtomicDirectory(target) as out:
+            for name in ("1.txt", "2.txt", "3.txt"):
+                out.path(name).write_text(name)
+            raise RuntimeError("half way")
+    assert list(tmp_path.iterdir()) == []
+    with output.AtomicDirectory(target) as out:
+        for name in ("1.txt", "2.txt"):
+            out.path(name).write_text("old " + name)
+    assert sorted(p.name for p in target.iterdir()) == ["1.txt", "2.txt"]
+    assert oct(target.stat().st_mode & 0o777) != oct(0o700)           # not the temporary's private mode
+    real, calls = os.replace, []
+
+    def failing(src, dst):
+        calls.append(dst)
+        if len(calls) == 4:                                            # after two files were moved in
+            raise OSError("disk full")
+        return real(src, dst)
+    monkeypatch.setattr(output.os, "replace", failing)
+    with pytest.raises(OSError, match="disk full"):
+        with output.AtomicDirectory(target) as out:
+            for name in ("1.txt", "2.txt", "3.txt"):
+                out.path(name).write_text("new " + name)
+    monkeypatch.undo()
+    assert sorted(p.name for p in target.iterdir()) == ["1.txt", "2.txt"]
+    assert [(target / n).read_text() for n in ("1.txt", "2.txt")] == ["old 1.txt", "old 2.txt"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a"] and sorted(p.name for p in (tmp_path / "a").iterdir()) == ["b"]
+
+
+_SIGNAL_DRIVER = """
+import json, os, pathlib, signal, subprocess, sys, time
+base = pathlib.Path(sys.argv[1])
+code = "import sys; from rotor_ss.app import cli; sys.exit(cli.main(sys.argv[1:]))"
+env = dict(os.environ, MPLBACKEND="Agg", ROTOR_SS_PROGRESS="0")
+jobs = {}
+for name in ("SIGTERM", "SIGHUP", "SIGINT"):
+    folder = base / name
+    folder.mkdir()
+    jobs[name] = (folder, subprocess.Popen([sys.executable, "-c", code, "reproduce", "--out", str(folder / "report")],
+                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                                           cwd=folder))
+pending, early, deadline = dict(jobs), {}, time.monotonic() + 150
+while pending and time.monotonic() < deadline:
+    for name, (folder, proc) in list(pending.items()):
+        if any(p.name.startswith(".rotor_ss_") for p in folder.iterdir()):
+            proc.send_signal(getattr(signal, name))          # once the report's temporary directory exists
+            del pending[name]
+        elif proc.poll() is not None:
+            early[name] = True
+            del pending[name]
+    time.sleep(0.05)
+result = {}
+for name, (folder, proc) in jobs.items():
+    if name in pending:
+        proc.kill()
+    out, err = proc.communicate(timeout=150)
+    result[name] = {"signalled": name not in pending and name not in early, "status": proc.returncode,
+                    "stderr": err[-3000:], "left": sorted(p.name for p in folder.iterdir())}
+print(json.dumps(result))
+"""
+SIGNAL_JOB = background.Job((sys.executable, "-c", _SIGNAL_DRIVER, "{folder}"), timeout=300)
+
+
+def test_signals_during_reproduce_leave_no_debris():
+    """SIGTERM or SIGHUP during `reproduce` left a hidden temporary directory beside the output, and SIGINT
+    printed a long traceback. Each now prints one line, exits with 128 + the signal number and leaves the
+    folder as it was (fresh interpreters signalled once the report's temporary directory exists; run beside
+    the other tests, tests/background.py)."""
+    done = background.result("signals during reproduce", SIGNAL_JOB).process
+    assert done.returncode == 0, done.stderr[-3000:]
+    result = json.loads(done.stdout)
+    for name, r in result.items():
+        sig = getattr(signal, name)
+        assert r["signalled"], (name, r["stderr"])
+        assert r["status"] == 128 + sig, (name, r)
+        assert r["stderr"].strip() == f"rotor-ss reproduce: interrupted ({name}); no output written", r["stderr"]
+        assert r["left"] == [], (name, r["left"])

@@ -108,6 +108,11 @@ BAD = [
     ('[mistuning]\npattern = "one"\n[rotor]\nfrequency_ratio = 1.1\n', 4, "cannot be combined"),
     ("[rotor]\nstatic_unbalance = 0.1\n", 2, "key 'rotor.static_unbalance' needs rotor.mass_ratio"),
     ("[rotor]\nblades = [9\n", 2, "not valid TOML"),
+    # sizes (issue 14): Python internals without file and line before, or accepted
+    ("[rotor]\nblades = 9\ninertia_ratio = " + "9" * 5000 + "\n", 3, "a number of 5000 digits"),
+    ("[rotor]\n\nfrequency_ratio = " + "[" * 2000 + "]" * 2000 + "\n", 3, "brackets nested deeper than 50"),
+    ("[rotor]\nblades = 100000000000000000000\n", 2, "key 'rotor.blades' must be <= 10000"),
+    ("[forced]\npoints = 1000000000\n", 2, "key 'forced.points' must be <= 1e+07"),
 ]
 
 
