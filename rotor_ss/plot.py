@@ -25,6 +25,7 @@ function                          figure                                      ta
 :func:`flutter_points_plot`       u_bar of every interblade phase angle       ``FlutterPoints``
 :func:`monte_carlo_plot`          random mistuning statistics                 ``monte_carlo_*`` results
 :func:`kussner_plot`              thesis Figure 15                            ``step_gust_response``
+:func:`indicial_plot`             cascade Kussner / Wagner functions          ``IndicialResponse``
 :func:`frequency_response_plot`   thesis Figures 16, 18, 19 (blades)          ``FrequencyResponseData``
 :func:`modal_response_plot`       thesis Figures 20-22 (modal amplitudes)     ``FrequencyResponseData``
 :func:`impulse_plot`              thesis Figure 23                            ``TimeResponseData``
@@ -45,7 +46,7 @@ __all__ = [
     "CoefficientComparison", "coefficient_comparison", "coefficient_plot",
     "damping_sweep_plot", "damping_vs_phase_plot", "decay_rate_plot", "static_unbalance_plot", "flutter_points_plot",
     "monte_carlo_plot", "use_agg",
-    "kussner_plot", "frequency_response_plot", "modal_response_plot", "impulse_plot", "save",
+    "kussner_plot", "indicial_plot", "frequency_response_plot", "modal_response_plot", "impulse_plot", "save",
     "quasi_steady_map_plot",
 ]
 
@@ -136,10 +137,13 @@ def stability_locus_plot(locus, reference=None, isolated=None, ax=None, u_marks=
     The branches of ``locus`` (a :class:`~rotor_ss.flutter.StabilityLocus`,
     a ``control.PoleZeroData``) are grouped by their dominant nodal diameter and
     wave direction and drawn with :func:`control.pole_zero_plot` (an ``x`` at
-    the first u_bar, the zero-speed frequencies +-i gamma_j); the aerodynamic
-    lag poles, on the negative real axis, are left out as in the thesis. Dots
-    mark the u_bar values ``u_marks`` along every branch. Flutter is the
-    crossing of a branch into Re p > 0.
+    the first u_bar, the zero-speed frequencies +-i gamma_j, explained in the
+    legend); the aerodynamic lag poles, on the negative real axis, are left out
+    as in the thesis. Dots mark the u_bar values ``u_marks`` along every
+    branch, labelled along the branch that goes furthest right (labels that
+    would overlap are left out). Flutter is the crossing of a branch into
+    Re p > 0: the first crossing is starred and its u_bar (interpolated between
+    the locus points) is given in the legend.
 
     Parameters
     ----------
@@ -217,28 +221,67 @@ def stability_locus_plot(locus, reference=None, isolated=None, ax=None, u_marks=
         if abs(u[i] - um) <= 0.5 * np.max(np.diff(u), initial=1.0):
             a.plot(loci[i].real, loci[i].imag, ".", color="k", ms=4, zorder=5)
     if len(u_marks):
-        # label the u_bar marks along the branch that goes furthest right
+        # label the u_bar marks along the branch that goes furthest right, skipping labels that would overlap
         b = int(np.argmax(loci[-1].real))
+        placed = []
         for um in u_marks:
             i = int(np.argmin(np.abs(u - um)))
+            xy = a.transData.transform((loci[i, b].real, loci[i, b].imag))
+            if any(np.hypot(*(xy - q)) < 14.0 for q in placed):          # display pixels
+                continue
+            placed.append(xy)
             a.annotate(f"{um:g}", (loci[i, b].real, loci[i, b].imag), textcoords="offset points", xytext=(4, 3),
                        fontsize=7)
+    crossing = _first_crossing(u, loci)
+    star = None
+    if crossing is not None:
+        u_c, p_c = crossing
+        (star,) = a.plot(p_c.real, p_c.imag, "*", color="r", ms=13, mec="k", mew=0.6, zorder=6,
+                         label=f"flutter: Re p = 0 at u_bar = {u_c:.4g}")
     a.axvline(0.0, color="k", lw=0.8)
     a.set_xlabel(RE_LABEL)
     a.set_ylabel(IM_LABEL)
     a.set_title(title or "")
     leg = None
     if legend:
+        from matplotlib.lines import Line2D
         handles, names = [], []
         for h, name in zip(*a.get_legend_handles_labels()):
             if name and not name.startswith("_") and name not in names and h.get_linestyle() not in ("None", ""):
                 handles.append(h)
                 names.append(name)
+        handles.append(Line2D([], [], marker="x", ls="none", color="k"))
+        names.append(f"x: poles at the first u_bar = {u[0]:.3g} (+-i gamma_j at u_bar = 0)")
+        if len(u_marks):
+            handles.append(Line2D([], [], marker=".", ls="none", color="k", ms=4))
+            names.append("dots: the u_bar values labelled beside them")
+        if star is not None:
+            handles.append(star)
+            names.append(star.get_label())
         leg = a.legend(handles, names, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0),
                        title=f"u_bar = {u[0]:.3g}..{u[-1]:.3g}\ndots at u_bar = "
                              + ", ".join(f"{v:g}" for v in u_marks),
                        title_fontsize=7)
     return _control_plot(fig, axes, legend=leg)
+
+
+def _first_crossing(u, loci):
+    """(u_bar, p) where a branch first crosses into Re p > 0 (linear interpolation between locus points), or
+    None (a branch already unstable at the first u_bar is not a crossing within the locus)."""
+    re = loci.real
+    tol = 1e-9 * max(1.0, float(np.abs(loci).max()))
+    best = None
+    for b in range(loci.shape[1]):
+        up = np.flatnonzero((re[1:, b] > tol) & (re[:-1, b] <= tol)) + 1
+        if not up.size:
+            continue
+        i = int(up[0])
+        r0, r1 = re[i - 1, b], re[i, b]
+        t = 0.0 if r1 == r0 else float(np.clip(-r0 / (r1 - r0), 0.0, 1.0))
+        u_c = u[i - 1] + t * (u[i] - u[i - 1])
+        if best is None or u_c < best[0]:
+            best = (float(u_c), complex(loci[i - 1, b] + t * (loci[i, b] - loci[i - 1, b])))
+    return best
 
 
 def _n_blades_of(locus):
@@ -754,6 +797,45 @@ def kussner_plot(responses, ax=None, title=None):
     return _control_plot(fig, axes, legend=leg)
 
 
+def indicial_plot(response, ax=None, title=None):
+    """Lift and moment after a sharp-edged gust or a step of incidence against s = U t / b (docs/theory.md,
+    the indicial responses of :mod:`rotor_ss.aero.indicial`; thesis Figure 15 for the isolated airfoil's gust).
+
+    Parameters
+    ----------
+    response : IndicialResponse
+        From :func:`rotor_ss.aero.indicial.indicial_gust_response` or its incidence twin.
+    ax : array of two matplotlib Axes, optional
+        (lift, moment).
+
+    Returns
+    -------
+    control.ControlPlot
+        Two axes: lift (top) and moment (bottom); the real part solid, the imaginary part (an interblade
+        phase angle other than 0 or pi) dashed, the final value s -> infinity dotted.
+    """
+    fig, axes = _axes(ax, 2, 1, figsize=(7, 6), sharex=True) if ax is None else _axes(ax, 2, 1)
+    r = response
+    s_ = np.asarray(r.s, dtype=float)
+    order = np.argsort(s_)
+    per = "2 pi rho U b w0" if r.kind == "gust" else "2 pi rho U^2 b alpha0"
+    for a, values, final, name in ((axes[0, 0], r.lift, r.final[0], "lift"),
+                                   (axes[1, 0], r.moment, r.final[1], f"moment about eta = {r.axis:g}")):
+        v = np.asarray(values)[order]
+        a.plot(s_[order], v.real, color="C0", label=f"{name}" + (" (real part)" if np.iscomplexobj(v) else ""))
+        if np.iscomplexobj(v) and np.any(v.imag != 0):
+            a.plot(s_[order], v.imag, color="C1", ls="--", label=f"{name} (imaginary part)")
+        a.axhline(np.real(final), color="k", ls=":", lw=1, label=f"s -> infinity: {np.real(final):.4g}")
+        a.set_ylabel(f"{name} per {per}")
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8)
+    axes[1, 0].set_xlabel("s = U t / b, semichords travelled")
+    beta = np.rad2deg(r.beta)
+    axes[0, 0].set_title(title or f"{'sharp-edged gust' if r.kind == 'gust' else 'step of incidence'}, "
+                         f"beta = {beta:.0f} deg", fontsize=9)
+    return _control_plot(fig, axes)
+
+
 # ------------------------------------------------------------ responses (control)
 def _frd_curves(responses, outputs, kind):
     """SISO FrequencyResponseData curves (one per output) and their labels."""
@@ -780,7 +862,14 @@ def _frd_curves(responses, outputs, kind):
     return data, labels
 
 
-def frequency_response_plot(responses, outputs=None, title=None, ax=None, kind="blade", **kwargs):
+def _scale(name, value):
+    if value not in ("linear", "log"):
+        raise ValueError(f"{name} must be 'linear' or 'log'; got {value!r}")
+    return value
+
+
+def frequency_response_plot(responses, outputs=None, title=None, ax=None, kind="blade", xscale="linear",
+                            yscale="linear", **kwargs):
     """Bode amplitude and phase of blade responses (thesis Figures 16, 18, 19), by :func:`control.bode_plot`.
 
     Parameters
@@ -789,13 +878,17 @@ def frequency_response_plot(responses, outputs=None, title=None, ax=None, kind="
         ``control.frequency_response`` results (the first input is used),
         :func:`rotor_ss.engine_order_response` results, or ``{label: response}``;
         labels go to the legend. All curves are overlaid on one amplitude and one
-        phase axes, linear in frequency and amplitude as in the thesis.
+        phase axes, linear in frequency and amplitude as in the thesis (``xscale``,
+        ``yscale``). The frequency axis is omega / omega_0 (the models are
+        nondimensional; python-control's "rad/s" label is replaced).
     outputs : sequence of str, optional
         Output names to keep (e.g. ``["alpha[0]", "alpha[1]", "alpha[8]"]``); default all.
     kind : {"blade", "modal", "traveling"}
         Which outputs of an ``EngineOrderResponse`` (``to_frd(kind)``).
     ax : array of matplotlib Axes, optional
         Two (amplitude, phase), or one with ``plot_phase=False``.
+    xscale, yscale : {"linear", "log"}
+        Frequency and amplitude axes (log: a wide frequency range, resonances of very different size).
     kwargs
         Passed to :func:`control.bode_plot` (default ``dB=False``, ``Hz=False``, ``deg=True``).
 
@@ -804,6 +897,7 @@ def frequency_response_plot(responses, outputs=None, title=None, ax=None, kind="
     control.ControlPlot
     """
     import control
+    xscale, yscale = _scale("xscale", xscale), _scale("yscale", yscale)
     data, labels = _frd_curves(responses, outputs, kind)
     kwargs.setdefault("dB", False)
     kwargs.setdefault("Hz", False)
@@ -820,11 +914,13 @@ def frequency_response_plot(responses, outputs=None, title=None, ax=None, kind="
         kwargs.pop("initial_phase")
     cplt = control.bode_plot(data, label=labels, ax=ax, title=title or "", **kwargs)
     for a in cplt.axes.flat:
-        a.set_xscale("linear")
+        a.set_xscale(xscale)
+        a.set_xlabel("")
         a.grid(True, alpha=0.3)
     if not kwargs["dB"]:
-        cplt.axes[0, 0].set_yscale("linear")           # the thesis plots amplitudes on a linear scale
-        cplt.axes[0, 0].set_ylim(bottom=0)
+        cplt.axes[0, 0].set_yscale(yscale)             # the thesis plots amplitudes on a linear scale
+        if yscale == "linear":
+            cplt.axes[0, 0].set_ylim(bottom=0)
     if title:
         cplt.figure.suptitle(title, fontsize=10)
     cplt.axes[0, 0].set_ylabel("amplitude per unit forcing" + (" |alpha_j|" if kind == "blade" else " |q|"))
@@ -834,7 +930,7 @@ def frequency_response_plot(responses, outputs=None, title=None, ax=None, kind="
     return cplt
 
 
-def modal_response_plot(responses, outputs=None, title=None, ax=None, **kwargs):
+def modal_response_plot(responses, outputs=None, title=None, ax=None, xscale="linear", yscale="linear", **kwargs):
     """Amplitudes of the multiblade coordinates (thesis Figures 20-22), by :func:`control.bode_plot`.
 
     One panel per response; the coordinates of nodal diameter r share a colour
@@ -849,6 +945,7 @@ def modal_response_plot(responses, outputs=None, title=None, ax=None, **kwargs):
     outputs : sequence of str, optional
     ax : array of matplotlib Axes, optional
         One per response.
+    xscale, yscale : {"linear", "log"}
 
     Returns
     -------
@@ -858,6 +955,7 @@ def modal_response_plot(responses, outputs=None, title=None, ax=None, **kwargs):
     import re
 
     import control
+    xscale, yscale = _scale("xscale", xscale), _scale("yscale", yscale)
     if not isinstance(responses, dict):
         responses = {None: responses}
     n = len(responses)
@@ -877,10 +975,11 @@ def modal_response_plot(responses, outputs=None, title=None, ax=None, **kwargs):
                 line.set_color(f"C{int(m.group(3)) % 10}")
                 line.set_linestyle("-" if m.group(2) == "c" else "--")
         a.legend(fontsize=7, ncol=2, loc="upper right")
-        a.set_xscale("linear")
+        a.set_xscale(xscale)
         if not kwargs["dB"]:
-            a.set_yscale("linear")
-            a.set_ylim(bottom=0)
+            a.set_yscale(yscale)
+            if yscale == "linear":
+                a.set_ylim(bottom=0)
         a.grid(True, alpha=0.3)
         a.set_ylabel("modal amplitude |q|")
         a.set_xlabel("")
@@ -892,13 +991,14 @@ def modal_response_plot(responses, outputs=None, title=None, ax=None, **kwargs):
     return _control_plot(fig, axes, lines=lines)
 
 
-def impulse_plot(response, envelope=True, title=None, ax=None):
+def impulse_plot(response, envelope=True, title=None, ax=None, highlight=None):
     """Ring-down of a blade row after an impulse on one blade (thesis Figure 23).
 
     The upper axes hold every blade's response (drawn by
     :func:`control.time_response_plot`, overlaid); the lower axes their
     envelopes (the modulus of the analytic signal), as in the lower half of
-    Figure 23.
+    Figure 23. One blade is drawn in colour and the others thin and grey, so
+    that the ring-down stays readable for any number of blades.
 
     Parameters
     ----------
@@ -907,6 +1007,9 @@ def impulse_plot(response, envelope=True, title=None, ax=None):
         :func:`rotor_ss.blade_impulse_response`.
     envelope : bool
         Draw the envelopes below.
+    highlight : int, optional
+        The output (blade) drawn in colour: default the struck blade of a
+        :func:`rotor_ss.blade_impulse_response`, else the output of the largest response.
 
     Returns
     -------
@@ -928,15 +1031,29 @@ def impulse_plot(response, envelope=True, title=None, ax=None):
     control.time_response_plot(resp, ax=np.array([[axes[0, 0]]], dtype=object), overlay_signals=True,
                                plot_inputs=False, title=title or "")
     names = list(resp.output_labels)
-    for j, line in enumerate(axes[0, 0].get_lines()):
-        line.set_color(f"C{j % 10}")
-        line.set_linewidth(0.8)
-        if j < len(names):
-            line.set_label(names[j])
+    if highlight is None:
+        highlight = getattr(response, "blade", None)
+        highlight = int(np.argmax(np.abs(y).max(axis=-1))) if highlight is None else int(highlight)
+    if not 0 <= int(highlight) < len(names):
+        raise ValueError(f"highlight must be an output index 0..{len(names) - 1}; got {highlight!r}")
+
+    def style(line, j):
+        if j == highlight:
+            line.set(color="C3", linewidth=1.5, alpha=1.0, zorder=4, label=names[j] + " (struck)"
+                     if getattr(response, "blade", None) == j else names[j])
+        else:
+            line.set(color="0.55", linewidth=0.6, alpha=0.6, zorder=2,
+                     label="other blades" if j == (1 if highlight == 0 else 0) else "_" + names[j])
+    for j, line in enumerate(axes[0, 0].get_lines()[:len(names)]):
+        style(line, j)
     if axes[0, 0].get_legend() is not None:
         axes[0, 0].get_legend().remove()
+    def legend(a):                                   # the highlighted blade first
+        handles, labels = a.get_legend_handles_labels()
+        order = sorted(range(len(labels)), key=lambda i: labels[i] == "other blades")
+        a.legend([handles[i] for i in order], [labels[i] for i in order], fontsize=7, loc="upper right")
     if not envelope:
-        axes[0, 0].legend(fontsize=7, ncol=3, loc="upper right")
+        legend(axes[0, 0])
     axes[0, 0].set_ylabel("blade angle alpha_j (per unit impulse)")
     axes[0, 0].grid(True, alpha=0.3)
     axes[0, 0].set_xlabel("" if envelope else "nondimensional time tau = omega_0 t")
@@ -944,10 +1061,11 @@ def impulse_plot(response, envelope=True, title=None, ax=None):
         env = getattr(response, "envelope", None)
         env = np.abs(hilbert(y, axis=-1)) if env is None else np.atleast_2d(np.asarray(env))
         for j, e in enumerate(env):
-            axes[1, 0].plot(resp.time, e, lw=1.1, color=f"C{j % 10}", label=resp.output_labels[j])
+            (line,) = axes[1, 0].plot(resp.time, e)
+            style(line, j)
         axes[1, 0].set_ylabel("envelope |alpha_j|")
         axes[1, 0].set_xlabel("nondimensional time tau = omega_0 t")
-        axes[1, 0].legend(fontsize=7, ncol=3)
+        legend(axes[1, 0])
         axes[1, 0].grid(True, alpha=0.3)
     return _control_plot(fig, axes)
 

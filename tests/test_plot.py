@@ -243,3 +243,73 @@ print("rotor_ss.plot" in sys.modules)
     seen, plot_loaded = res.stdout.strip().splitlines()
     assert seen == "[]", seen
     assert plot_loaded == "False"
+
+
+# ------------------------------------------------------------------ issue 14: readable figures
+def test_stability_locus_explains_its_markers_and_marks_the_flutter_crossing():
+    """The x markers are explained in the legend (poles at the first u_bar), the first crossing into Re p > 0
+    is starred at the u_bar where the locus crosses (between the points around it, and beside find_flutter's
+    2.478 for the thesis's tuned rotor), and the u_bar labels do not overlap."""
+    u = np.linspace(0.0, 4.0, 81)
+    rotor = rs.Rotor(9, NU)
+    cplt = plot.stability_locus_plot(rs.stability_locus(rotor, fit(), u))
+    legend = [t.get_text() for t in cplt.legend.get_texts()]
+    assert any(t.startswith("x: poles at the first u_bar = 0") for t in legend)
+    ax = cplt.axes[0, 0]
+    stars = [ln for ln in ax.get_lines() if ln.get_marker() == "*"]
+    assert len(stars) == 1 and abs(stars[0].get_xdata()[0]) < 1e-3          # on Re p = 0
+    flutter = rs.find_flutter(rotor, fit(), (0.5, 10.0))
+    label = next(t for t in legend if t.startswith("flutter: Re p = 0 at u_bar = "))
+    assert abs(float(label.rsplit("= ", 1)[1]) - flutter.u_bar) < 0.05 * (u[1] - u[0]) + 2e-3
+    assert stars[0].get_ydata()[0] == pytest.approx(flutter.frequency, abs=2e-3)
+    # labels: dense marks along a short branch are thinned so that no two overlap (display pixels)
+    cplt = plot.stability_locus_plot(rs.stability_locus(rotor, fit(), u), u_marks=np.arange(0.5, 4.0, 0.1))
+    ax = cplt.axes[0, 0]
+    pos = np.array([ax.transData.transform(t.xy) for t in ax.texts])
+    assert 0 < len(pos) < 35
+    gaps = np.hypot(*(pos[:, None] - pos[None, :]).transpose(2, 0, 1)) + 1e9 * np.eye(len(pos))
+    assert gaps.min() >= 14.0
+    # a stable locus has no star
+    stable = plot.stability_locus_plot(rs.stability_locus(rotor, fit(), np.linspace(0.0, 2.0, 21)))
+    assert not [ln for ln in stable.axes[0, 0].get_lines() if ln.get_marker() == "*"]
+
+
+def test_bode_plots_say_omega_over_omega_0_and_offer_log_axes():
+    """python-control labels the frequency axis rad/s; the models are nondimensional: omega / omega_0."""
+    omega = np.linspace(0.9, 1.1, 41)
+    resp = rs.engine_order_response(rs.Rotor(9, NU), fit(), 2.0, 1, omega)
+    for make in (lambda **kw: plot.frequency_response_plot(resp, **kw), lambda **kw: plot.modal_response_plot(resp, **kw)):
+        cplt = make()
+        labels = [a.get_xlabel() for a in cplt.axes.flat]
+        assert labels[-1] == "forcing frequency omega / omega_0" and not any("rad" in t for t in labels)
+        cplt = make(xscale="log", yscale="log")
+        assert cplt.axes[0, 0].get_xscale() == "log" and cplt.axes[0, 0].get_yscale() == "log"
+    with pytest.raises(ValueError, match="xscale"):
+        plot.frequency_response_plot(resp, xscale="logarithmic")
+
+
+def test_ring_down_highlights_the_struck_blade():
+    tau = np.linspace(0.0, 100.0, 401)
+    resp = rs.blade_impulse_response(rs.Rotor(9, NU), fit(), 2.0, blade=3, timepts=tau)
+    cplt = plot.impulse_plot(resp)
+    for a in cplt.axes.flat:
+        lines = a.get_lines()[:9]
+        colours = [ln.get_color() for ln in lines]
+        assert colours[3] == "C3" and all(c == "0.55" for j, c in enumerate(colours) if j != 3)
+        assert lines[3].get_linewidth() > 2 * lines[0].get_linewidth()
+    legend = [t.get_text() for t in cplt.axes[-1, 0].get_legend().get_texts()]
+    assert legend == ["alpha[3] (struck)", "other blades"]
+
+
+def test_indicial_response_plots_itself():
+    """IndicialResponse.plot() hands off to plot.indicial_plot (it raised NotImplementedError): the drawn
+    lift is the response's, its final value the steady lift."""
+    from rotor_ss.aero.indicial import indicial_gust_response
+    s = np.linspace(0.0, 20.0, 41)
+    r = indicial_gust_response(rs.IsolatedAirfoil(), s)
+    cplt = r.plot()
+    assert isinstance(cplt, control.ControlPlot) and cplt.axes.shape == (2, 1)
+    lift = cplt.axes[0, 0].get_lines()[0]
+    np.testing.assert_array_equal(lift.get_ydata(), np.real(r.lift))
+    assert cplt.axes[0, 0].get_lines()[1].get_ydata()[0] == pytest.approx(np.real(r.final[0]))
+    assert "s = U t / b" in cplt.axes[1, 0].get_xlabel()
