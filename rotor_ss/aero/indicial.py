@@ -228,11 +228,8 @@ class IndicialResponse:
 
     def plot(self, ax=None, title=None):
         """Lift and moment against s (:func:`rotor_ss.plot.indicial_plot`, lazily imported)."""
-        from .. import plot
-        if not hasattr(plot, "indicial_plot"):
-            raise NotImplementedError("rotor_ss.plot.indicial_plot is not there yet; plot .s against .lift, "
-                                      ".moment")
-        return plot.indicial_plot(self, ax=ax, title=title)
+        from ..plot import indicial_plot
+        return indicial_plot(self, ax=ax, title=title)
 
 
 # ------------------------------------------------------------------------------------------ public
