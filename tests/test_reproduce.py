@@ -60,11 +60,40 @@ def _assert_all_compared(report, source, expected):
     return {item: rows[item] for item in expected}      # the printed (not lost) entries
 
 
-def test_runtime_and_nothing_left_behind(report):
+def test_nothing_left_behind(report):
+    """The report's directory only (no hidden temporary beside it); its cost is measured in benchmarks/."""
     print(f"reproduce: {report['seconds']:.1f} s of CPU ({report['wall_seconds']:.1f} s wall), "
-          f"{len(report['comparisons'])} numbers compared")          # its own cost, not the machine's load
-    assert report["seconds"] < 120
+          f"{len(report['comparisons'])} numbers compared")
     assert sorted(p.name for p in report["base"].iterdir()) == ["report"]          # no temporary directory
+
+
+def test_every_compared_number_has_a_tolerance_and_a_verdict(report):
+    """Issue 14: REPORT.md gets a tolerance column and a verdict per row. Each comparison carries the tolerance
+    its printed digits allow (half a unit of the last digit; more only where the source's allowance says why)
+    and a verdict; the known scanning errors of seeds/README.md are marked as such, not as failures; every
+    table row with compared numbers shows both."""
+    rows = report["comparisons"]
+    verdicts = {c["verdict"] for c in rows}
+    assert verdicts <= {"pass", "FAIL", "scan error", "document error", "lost", "not judged"}
+    for c in rows:
+        if c["verdict"] in ("pass", "FAIL"):
+            assert c["tolerance"] is not None and c["tolerance"] >= 0
+            assert (abs(c["deviation"]) <= c["tolerance"]) == (c["verdict"] == "pass"), c
+    # Table 10 prints four decimals: half a unit is the tolerance, and the toolkit's basis meets it
+    t10 = _by_source(report, "thesis Table 10")
+    assert all(c["tolerance"] == pytest.approx(5e-5) and c["verdict"] == "pass" for c in t10)
+    # the last-digit error of Table 4 (type B, beta = 36, k = .1, seeds/README.md) is a scan error
+    scan = [c for c in rows if c["verdict"] == "scan error"]
+    assert [(c["source"], c["item"]) for c in scan] == [("thesis Tables 4a-4h (exact)", "B beta=36 bar k=0.1")]
+    assert all(c["verdict"] == "document error" for c in rows if c["note"])
+    assert all(c["verdict"] == "lost" for c in rows if c["document"] is None)
+    # the report: a tolerance and a verdict column beside the compared numbers, and the count in the summary
+    text = report["text"]
+    section = text.split("## Thesis Table 10")[1].split("\n## ")[0]
+    assert "| tolerance | verdict |" in section and section.count("| pass |") == 9
+    failed = sum(c["verdict"] == "FAIL" for c in rows)
+    assert f"Verdicts: {failed} of {report['summary']['compared']} compared numbers fail their tolerance" in text
+    assert "scan error: exact deviation (seeds/README.md)" in text.split("## Thesis Tables 4a-4h")[1].split("\n## ")[0]
 
 
 def test_tables_1_and_2_every_printed_coefficient(report):

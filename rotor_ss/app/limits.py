@@ -91,6 +91,8 @@ def estimate(command, case, args):
         rotors = 1 if case["mistuning.pattern"] == "none" else 2
         outputs = N * (3 if case["rotor.mass_ratio"] is None else 6)
         seconds = _fit_seconds(case) + rotors * (points * SOLVE_SECONDS_PER_N3 * n ** 3 + FLUTTER_EIGS * eig / 20)
+        if case["forced.forcing"] == "gust":             # the exact gust loads at every frequency
+            seconds += rotors * points * COEFF_SECONDS * (1 if case["aero.model"] == "theodorsen" else 10)
         nbytes = model_bytes + rotors * points * (16.0 * outputs * 2 * 4 + 8.0 * n * 4)
         return Work(seconds, nbytes, f"{what}, --points {points}")
     if command == "impulse":

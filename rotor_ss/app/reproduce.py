@@ -106,9 +106,79 @@ def _dev_text(d, relative=False):
     return f"{d:+.4f}" if abs(d) >= 5e-5 else "0"
 
 
+# Tolerances. A printed number allows half a unit of its last digit (for a complex number in each part: the
+# modulus of the deviation up to sqrt(2) halves); where the toolkit reproduces a number by another route than
+# the document's arithmetic, the allowance below (with its reason, printed in REPORT.md) is added. Sources not
+# judged compare the documents with the converged physics, a difference that is the point, not a failure.
+_ALLOWANCE = {
+    "thesis Table 1": (0.02, "the thesis chose g0 'by trial and error' and adjusted coefficients by hand; the "
+                             "toolkit's three-point fit takes g0 by the mean rule"),
+    "thesis Table 2": (0.02, "as Table 1"),
+    "thesis Table 5 (fitted)": (0.02, "as Table 1 (g0 = 0.130 chosen by trial and error)"),
+    "thesis Table 3d (approx)": (0.003, "computed from Table 1's three-digit coefficients through (2-19): their "
+                                        "rounding adds up"),
+    "thesis Tables 4a-4h (approx)": (0.003, "computed from Table 2's three-digit coefficients through (2-19)"),
+    "thesis Table 6 (approx)": (0.003, "computed from Table 5's three-digit coefficients through (2-19)"),
+    "thesis Table 11": (0.003, "Table 2's three-digit coefficients interpolated in beta and moved to midchord"),
+    "thesis Section 3.3": (0.02, "the flutter changes (printed in whole percent) through the thesis's one-lag Table "
+                                 "11 and Table 2 coefficients, whose rounding moves a change by up to 2 points",
+                           "change"),
+    "thesis Section 4.1": (0.001, "the thesis's half-power damping 0.0086 is 9 % above its own eigenvalue damping "
+                                  "0.0079; for damping this light the two agree (the toolkit's both 0.0079), so the "
+                                  "printed value carries the thesis's reading of its response curve", "half-power"),
+}
+# decimals printed in each table (the float of a printed "0.000" no longer says how many digits it had)
+_PRINTED_DECIMALS = {**{f"thesis Table {n}": 3 for n in (1, 2, 11)}, "thesis Table 10": 4,
+                     **{f"{t} ({p})": 3 for t in ("thesis Table 3d", "thesis Tables 4a-4h", "thesis Table 6")
+                        for p in ("exact", "approx")},
+                     "thesis Table 5 (fitted)": 3, "thesis Table 5 (C(p))": 3}
+_RELATIVE_TOLERANCE = 0.01      # report 001's tables print about three significant digits (seeds/README.md)
+_NOT_JUDGED = {"thesis Section 3.3 (converged)"}
+# printed values kept as printed that seeds/README.md lists as scanning errors: (source, item)
+_SCAN_ERRORS = {("thesis Tables 4a-4h (exact)", "B beta=36 bar k=0.1")}
+
+
+def _decimals(x):
+    """Decimals a printed value carries (the data keep the printed digits)."""
+    if isinstance(x, (complex, np.complexfloating)):
+        return max(_decimals(float(x.real)), _decimals(float(x.imag)))
+    text = repr(float(x))
+    if "e" in text or "." not in text:
+        return 0
+    return min(len(text.split(".")[1].rstrip("0")), 6)
+
+
+def _judge(source, item, doc, deviation, relative, note):
+    """(tolerance, verdict) of one comparison: verdict 'pass', 'FAIL', 'scan error', 'document error',
+    'lost' or 'not judged'."""
+    if doc is None or deviation is None:
+        return None, "lost"
+    if source in _NOT_JUDGED:
+        return None, "not judged"
+    if relative:
+        tol = _RELATIVE_TOLERANCE
+    elif isinstance(doc, str):
+        tol = 0.0
+    else:
+        half = 0.5 * 10.0 ** -_PRINTED_DECIMALS.get(source, _decimals(doc))
+        allowance, _, *only = _ALLOWANCE.get(source, (0.0, ""))
+        if only and only[0] not in item:
+            allowance = 0.0
+        if only and only[0] == "change" and "change" in item:
+            half = 0.005                                   # whole percent
+        tol = max(half * (np.sqrt(2.0) if isinstance(doc, (complex, np.complexfloating)) else 1.0), allowance)
+        tol = float(f"{tol:.3g}") * (1 + 1e-9)
+    if (source, item) in _SCAN_ERRORS:
+        return tol, "scan error"
+    if note:
+        return tol, "document error"
+    return tol, "pass" if abs(deviation) <= tol else "FAIL"
+
+
 @dataclass
 class Comparison:
-    """One number of a document beside the toolkit's."""
+    """One number of a document beside the toolkit's, with the tolerance its printed digits allow and the
+    verdict (:func:`_judge`)."""
 
     source: str
     item: str
@@ -117,6 +187,13 @@ class Comparison:
     deviation: float | None
     relative: bool = False
     note: str = ""
+    tolerance: float | None = None
+    verdict: str = ""
+
+    def __post_init__(self):
+        if not self.verdict:
+            self.tolerance, self.verdict = _judge(self.source, self.item, self.document, self.deviation,
+                                                  self.relative, self.note)
 
     def as_dict(self):
         def plain(v):
@@ -127,7 +204,50 @@ class Comparison:
             return v
         return {"source": self.source, "item": self.item, "document": plain(self.document),
                 "toolkit": plain(self.toolkit), "deviation": self.deviation, "relative": self.relative,
-                "note": self.note}
+                "note": self.note, "tolerance": self.tolerance, "verdict": self.verdict}
+
+
+class _Judged(str):
+    """A table cell that carries its comparison (the writer adds the row's tolerance and verdict)."""
+
+    comparison = None
+
+
+def _judged(text, comparison):
+    cell = _Judged(text)
+    cell.comparison = comparison
+    return cell
+
+
+def _tolerance_text(c):
+    if c.tolerance is None:
+        return "-"
+    return f"{100 * c.tolerance:g} %" if c.relative else f"{c.tolerance:.2g}"
+
+
+def _column(header, i, c):
+    """The name of a row's cell in its verdict: the column, with the compared part when several share it."""
+    name = header[i] if i < len(header) else str(i)
+    part = c.source.rsplit("(", 1)[1].rstrip(")") if c.source.endswith(")") else ""
+    return f"{part} {name}".strip() if name == "deviation" else name
+
+
+def _row_verdict(header, row):
+    """(tolerance, verdict) of a table row from the comparisons its cells carry, or None without any."""
+    judged = [(i, cell.comparison) for i, cell in enumerate(row) if isinstance(cell, _Judged)]
+    if not judged:
+        return None
+    tols = list(dict.fromkeys(_tolerance_text(c) for _, c in judged if c.tolerance is not None))
+    parts = []
+    for kind in ("FAIL", "scan error", "document error"):
+        cols = [_column(header, i, c) for i, c in judged if c.verdict == kind]
+        if cols:
+            parts.append(f"{kind}: {', '.join(dict.fromkeys(cols))}")
+    if not parts:
+        verdicts = {c.verdict for _, c in judged}
+        parts = ["pass" if "pass" in verdicts else "/".join(sorted(verdicts))]
+    suffix = " (seeds/README.md)" if any(c.verdict == "scan error" for _, c in judged) else ""
+    return " / ".join(tols) or "-", "; ".join(parts) + suffix
 
 
 def _summarize(comparisons):
@@ -194,26 +314,32 @@ class _Writer:
         self.lines += [text, ""]
 
     def table(self, header, rows):
-        self.lines.append("| " + " | ".join(header) + " |")
-        self.lines.append("|" + "|".join(["---"] * len(header)) + "|")
-        for row in rows:
-            self.lines.append("| " + " | ".join(str(c) for c in row) + " |")
+        """A Markdown table; rows holding compared numbers get a tolerance and a verdict column."""
+        verdicts = [_row_verdict(header, row) for row in rows]
+        judged = any(v is not None for v in verdicts)
+        head = list(header) + (["tolerance", "verdict"] if judged else [])
+        self.lines.append("| " + " | ".join(head) + " |")
+        self.lines.append("|" + "|".join(["---"] * len(head)) + "|")
+        for row, v in zip(rows, verdicts):
+            cells = [str(c) for c in row] + (list(v or ("-", "-")) if judged else [])
+            self.lines.append("| " + " | ".join(cells) + " |")
         self.lines.append("")
 
     def compare(self, source, item, doc, ours, digits=4, relative=False, note=""):
         """Record one comparison; returns the cells (document, toolkit, deviation)."""
         d = _dev(doc, ours, relative)
-        self.comparisons.append(Comparison(source, item, doc, ours, d, relative, note))
+        c = Comparison(source, item, doc, ours, d, relative, note)
+        self.comparisons.append(c)
         if isinstance(doc, (float, int, np.floating, np.integer)) and not isinstance(doc, bool):
             doc_text = f"{float(doc):.6g}"                  # as printed (the data keep the printed digits)
         else:
             doc_text = _fmt(doc, 3)
-        return doc_text, _fmt(ours, digits), _dev_text(d, relative)
+        return doc_text, _fmt(ours, digits), _judged(_dev_text(d, relative), c)
 
     def cell(self, source, item, doc, ours, digits=4, relative=False, note=""):
         """One cell 'document / toolkit (deviation)'."""
         a, b, d = self.compare(source, item, doc, ours, digits, relative, note)
-        return f"{a} / {b} ({d})"
+        return _judged(f"{a} / {b} ({d})", d.comparison)
 
     def figure(self, name, cplt, caption):
         from ..plot import save
@@ -384,8 +510,8 @@ def _table_3(w, ctx):
             a = w.compare("thesis Table 3d (approx)", f"beta={b} k={kv:g}", doc_a, complex(pr_bar[bi, ki, 1, 1]))
             t = _dev(doc_a, complex(tp_bar[bi, ki, 1, 1]))
             rows.append([b, f"{kv:g}", *e, *a, _fmt(complex(tp_bar[bi, ki, 1, 1])), _dev_text(t)])
-    w.table(["beta", "k", "exact doc", "exact toolkit", "|dev|", "approx doc", "approx (Table 1)", "|dev|",
-             "approx (toolkit fit)", "|dev|"], rows)
+    w.table(["beta", "k", "exact doc", "exact toolkit", "deviation", "approx doc", "approx (Table 1)", "deviation",
+             "approx (toolkit fit)", "deviation"], rows)
 
 
 def _table_4(w, ctx):
@@ -419,8 +545,8 @@ def _table_4(w, ctx):
             t = complex(tp[P][bi, ki, r, s])
             name = f"A{'-bar' if part == 'bar' else '-dbar'}_{typ}"
             rows.append([name, b, f"{kv:g}", *e, *a, _fmt(t), _dev_text(_dev(doc_a, t))])
-    w.table(["coefficient", "beta", "k", "exact doc", "exact toolkit", "|dev|", "approx doc", "approx (Table 2)",
-             "|dev|", "approx (toolkit fit)", "|dev|"], rows)
+    w.table(["coefficient", "beta", "k", "exact doc", "exact toolkit", "deviation", "approx doc", "approx (Table 2)",
+             "deviation", "approx (toolkit fit)", "deviation"], rows)
 
 
 def _table_5_6(w, ctx):
@@ -467,8 +593,8 @@ def _table_5_6(w, ctx):
             a = w.compare("thesis Table 6 (approx)", f"A_{typ} k={kv:g}", _c(ap_doc[ki]), complex(approx[ki, r, s]))
             t = complex(ours[ki, r, s])
             rows.append([f"A_{typ}", f"{kv:g}", *e, *a, _fmt(t), _dev_text(_dev(_c(ap_doc[ki]), t)), note])
-    w.table(["type", "k", "exact doc", "exact toolkit", "|dev|", "approx doc", "approx (Table 5)", "|dev|",
-             "approx (toolkit fit)", "|dev|", "note"], rows)
+    w.table(["type", "k", "exact doc", "exact toolkit", "deviation", "approx doc", "approx (Table 5)", "deviation",
+             "approx (toolkit fit)", "deviation", "note"], rows)
 
 
 def _table_7(w, ctx):
@@ -1013,15 +1139,34 @@ def reproduce(out_dir, show_progress=None, log=None, quick=False):
 
         def show(d, rel):
             return f"{100 * d:.2f} %" if rel else f"{d:.4f}"
-        rows = [[s, n, show(d, rel), show(clean, rel) + (f" ({noted} noted)" if noted else "")]
+        counts = {}
+        for c in w.comparisons:
+            if c.deviation is not None:
+                counts.setdefault(c.source, {}).setdefault(c.verdict, 0)
+                counts[c.source][c.verdict] += 1
+
+        def verdicts(source):
+            order = ("pass", "FAIL", "scan error", "document error", "not judged")
+            return ", ".join(f"{counts[source][v]} {v}" for v in order if counts.get(source, {}).get(v))
+        rows = [[s, n, show(d, rel), show(clean, rel) + (f" ({noted} noted)" if noted else ""), verdicts(s)]
                 for s, (n, d, clean, rel, noted) in _summarize(w.comparisons).items()]
+        failed = sum(c.verdict == "FAIL" for c in w.comparisons)
         lines = ["## Summary", "", f"{report.compared} printed numbers compared, {len(w.figures)} figures "
                  f"written ({seconds:.0f} s). 'Noted' entries are errors of the document itself (a row computed "
                  "with a wrong F(k), a column that does not follow from its own table), explained where they "
                  "appear. Section 3.3 (converged) compares the thesis's mistuning effects with the converged "
                  "model: a difference of the physics, not of reproduction.", "",
-                 "| source | numbers compared | largest deviation | largest, noted entries aside |",
-                 "|---|---|---|---|"]
+                 f"Verdicts: {failed} of {report.compared} compared numbers fail their tolerance. A printed number "
+                 "allows half a unit of its last digit (a complex one in each part, so sqrt(2) halves of the "
+                 f"modulus); report 001's three-digit tables {100 * _RELATIVE_TOLERANCE:g} % relative; where the "
+                 "toolkit reproduces a number by another route than the document's arithmetic an allowance is "
+                 "added: " + "; ".join(f"{src}{' (' + only[0] + ')' if only else ''} {tol:g}: {why}"
+                                      for src, (tol, why, *only) in _ALLOWANCE.items())
+                 + ". 'scan error': a printed value that seeds/README.md lists as a scanning error, kept as "
+                 "printed; 'document error': an entry that does not follow from the document's own numbers "
+                 "(explained where it appears). Neither is a failure of the toolkit.", "",
+                 "| source | numbers compared | largest deviation | largest, noted entries aside | verdicts |",
+                 "|---|---|---|---|---|"]
         lines += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
         lines += ["", "Figures: " + ", ".join(f"[{n}]({n})" for n in w.figures), ""]
         text = "\n".join(w.lines).replace("SUMMARY_PLACEHOLDER", "\n".join(lines))
