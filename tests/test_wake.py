@@ -296,9 +296,8 @@ def test_cli_forced_gust_json_has_the_quasi_steady_keys(capsys, fit45):
     lib = rs.engine_order_response(rs.Rotor(9, 86.2, elastic_axis=0.5), fit45, 2.0, 1, omega, forcing_model="gust",
                                    gust=gust_forcing(rs.WhiteheadCascade(1.0, 45.0), flow_angle_deg=0.5))
     np.testing.assert_allclose(gust["blade_amplitude"], lib.blade_amplitude, rtol=1e-9)   # the same fit
-    with pytest.raises(SystemExit) as stop:                # argparse: the unknown forcing name, exit status 2
-        cli.main(["forced", "--forcing", "unsteady"])
-    assert stop.value.code == 2 and "--forcing" in capsys.readouterr()[1]
+    assert cli.main(["forced", "--forcing", "unsteady"]) == 2   # the unknown forcing name: one line, status 2
+    assert "--forcing" in capsys.readouterr()[1]
 
 
 def test_config_forcing_keys(tmp_path):
