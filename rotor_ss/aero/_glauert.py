@@ -1,7 +1,7 @@
 """Glauert collocation and Chebyshev machinery for thin-airfoil integral equations on the chord [-1, 1].
 
 Shared by the compressible solvers (:mod:`rotor_ss.aero.possio`, :mod:`rotor_ss.aero.subsonic`);
-the same discretization as :mod:`rotor_ss.aero.whitehead` (which keeps its own copy), generalized so
+the discretization of :mod:`rotor_ss.aero.whitehead` (:class:`GlauertCollocation`, shared), generalized so
 that the logarithmic part of a kernel may have any smooth coefficient and the Chebyshev resolution
 on [-2, 2] is chosen apart from the number of Glauert modes.
 
@@ -26,35 +26,37 @@ import math
 
 import numpy as np
 
-__all__ = ["GlauertGrid", "glauert_grid", "real_matmul", "stacked_times_real"]
+__all__ = ["GlauertCollocation", "GlauertGrid", "glauert_grid", "real_matmul", "stacked_times_real"]
 
 _BLOCK = 2 ** 20        # complex entries per temporary array (16 MB)
 _KEEP_VANDER = 2 ** 22  # largest Chebyshev table a grid keeps (32 MB)
 
 
-class GlauertGrid:
-    """Collocation, quadrature and Chebyshev tables for ``n`` Glauert modes and ``n_cheb`` nodes on [-2, 2].
-
-    Everything here depends on the resolution alone, so one grid serves every geometry, Mach
-    number and frequency; :func:`glauert_grid` caches them.
+class GlauertCollocation:
+    """Collocation points, quadrature and the blade's own (Cauchy and logarithmic) integrals for ``n``
+    Glauert modes: what every thin-airfoil solver of the package shares (docs/theory.md (C10));
+    :class:`GlauertGrid` and the incompressible cascade's grid (:mod:`rotor_ss.aero.whitehead`) extend it.
     """
 
-    def __init__(self, n, n_cheb):
-        self.n = n
+    def __init__(self, n):
+        self.n = n                             # unknowns a_0..a_{n-1} of the pressure series
         theta_c = (np.arange(1, n + 1) - 0.5) * np.pi / n
-        self.xc = -np.cos(theta_c)
+        self.xc = -np.cos(theta_c)             # collocation points
         q = 2 * n
         theta_q = (np.arange(1, q + 1) - 0.5) * np.pi / q
         self.xq = -np.cos(theta_q)
         self.wq = np.pi / q
         modes = np.arange(n)
+        # Delta p(theta) sin(theta) for each Glauert mode at the quadrature points (q x n)
         basis = 2.0 * np.sin(modes[None, :] * theta_q[:, None]) * np.sin(theta_q)[:, None]
         basis[:, 0] = 2.0 * (1.0 + np.cos(theta_q))
-        self.basis_q = basis                                   # (q, n): Delta p_j sin(theta')
-        # -(1/2 pi) int Delta p_j(xi) / (x_i - xi) dxi = -a0 + sum a_j cos(j theta_i)
+        self.basis_q = basis
+        # 1/zeta part of the kernel: -(1/2pi) int Dp/(x - t) dt = -a0 + sum a_n cos(n theta)
         iso = np.cos(modes[None, :] * theta_c[:, None])
         iso[:, 0] = -1.0
         self.iso = iso
+        # log|x - t| part: int_0^pi H(t) log|x - t| dtheta' = -pi log2 H_0 - pi sum_p H_p cos(p theta)/p,
+        # H_p the cosine coefficients of H from its midpoint samples (exact below degree q)
         p = np.arange(q)
         dct = (2.0 / q) * np.cos(p[:, None] * theta_q[None, :])
         dct[0] /= 2.0
@@ -62,9 +64,22 @@ class GlauertGrid:
         weights[0] = -np.pi * np.log(2.0)
         weights[1:] = -np.pi / p[1:]
         self.log_map = (np.cos(p[None, :] * theta_c[:, None]) * weights[None, :]) @ dct   # (n, q)
+        # load moments mu_p = int x^p Dp dx, exact by the midpoint rule (cosine polynomials)
         self.moments = self.wq * (self.xq[None, :] ** np.arange(2)[:, None]) @ basis      # (2, n)
         self.zeta = self.xc[:, None] - self.xq[None, :]                                    # (n, q)
-        self.log_abs_zeta = np.log(np.abs(self.zeta))
+        self.abs_zeta = np.abs(self.zeta)
+        self.log_abs_zeta = np.log(self.abs_zeta)
+
+
+class GlauertGrid(GlauertCollocation):
+    """Collocation, quadrature and Chebyshev tables for ``n`` Glauert modes and ``n_cheb`` nodes on [-2, 2].
+
+    Everything here depends on the resolution alone, so one grid serves every geometry, Mach
+    number and frequency; :func:`glauert_grid` caches them.
+    """
+
+    def __init__(self, n, n_cheb):
+        super().__init__(n)
         # Chebyshev nodes of the first kind on [-2, 2] (n_cheb even: none at 0, where the row part
         # of a kernel is summed most slowly); samples -> coefficients, and -> the antiderivative from -2
         n_cheb += n_cheb % 2

@@ -89,6 +89,7 @@ from scipy import sparse, special
 
 from .._validate import integer, positive_scalar, real_array
 from .._warnings import ConvergenceWarning
+from ._glauert import GlauertCollocation
 from .base import prepare_arguments, transfer_gust_axis
 from .kussner import sears
 from .notation import transfer_axis
@@ -175,7 +176,7 @@ class _RowKernel:
         return -c0 * np.exp(1j * (self.beta - TWO_PI * (n_terms + 1)) * w) / np.expm1(-TWO_PI * 1j * w)
 
 
-class _Grid:
+class _Grid(GlauertCollocation):
     """Collocation, quadrature and the blade's own kernel for ``n`` Glauert modes.
 
     Everything here depends on the resolution alone (not on the geometry, k or beta), so one
@@ -183,36 +184,7 @@ class _Grid:
     """
 
     def __init__(self, n):
-        self.n = n                             # unknowns a_0..a_{n-1} of the pressure series
-        theta_c = (np.arange(1, n + 1) - 0.5) * np.pi / n
-        self.xc = -np.cos(theta_c)             # collocation points
-        q = 2 * n
-        theta_q = (np.arange(1, q + 1) - 0.5) * np.pi / q
-        self.xq = -np.cos(theta_q)
-        self.wq = np.pi / q
-        modes = np.arange(n)
-        # Delta p(theta) sin(theta) for each Glauert mode at the quadrature points (q x n)
-        basis = 2.0 * np.sin(modes[None, :] * theta_q[:, None]) * np.sin(theta_q)[:, None]
-        basis[:, 0] = 2.0 * (1.0 + np.cos(theta_q))
-        self.basis_q = basis
-        # 1/zeta part of the kernel: -(1/2pi) int Dp/(x - t) dt = -a0 + sum a_n cos(n theta)
-        iso = np.cos(modes[None, :] * theta_c[:, None])
-        iso[:, 0] = -1.0
-        self.iso = iso
-        # log|x - t| part: int_0^pi H(t) log|x - t| dtheta' = -pi log2 H_0 - pi sum_p H_p cos(p theta)/p,
-        # H_p the cosine coefficients of H from its midpoint samples (exact below degree q)
-        p = np.arange(q)
-        dct = (2.0 / q) * np.cos(p[:, None] * theta_q[None, :])
-        dct[0] /= 2.0
-        weights = np.empty(q)
-        weights[0] = -np.pi * np.log(2.0)
-        weights[1:] = -np.pi / p[1:]
-        self.log_map = (np.cos(p[None, :] * theta_c[:, None]) * weights[None, :]) @ dct   # (n, q)
-        # load moments mu_p = int x^p Dp dx, exact by the midpoint rule (cosine polynomials)
-        self.moments = self.wq * (self.xq[None, :] ** np.arange(2)[:, None]) @ basis      # (2, n)
-        self.zeta = self.xc[:, None] - self.xq[None, :]                                    # (n, q)
-        self.abs_zeta = np.abs(self.zeta)
-        self.log_abs_zeta = np.log(self.abs_zeta)
+        super().__init__(n)
         self.sign_zeta = np.sign(self.zeta)
         # The running integral int_{-2}^{zeta} e^{ikv} r(v) dv at every zeta = x_c - x_q, piecewise Chebyshev:
         # [-2, 2] in 2n panels of half-width 1/n, RUN_POINTS Chebyshev points each (at the default resolution
