@@ -420,6 +420,7 @@ def test_a_convergence_warning_changes_the_exit_status(capsys, monkeypatch):
     (["demo", "--blades", "100", "--no-figures"], "pass --force"),
     (["coefficients", "--k", "5000"], "k must be at most"),             # the library's bound, in one line
     (["coefficients", "--blades", "9999", "--k", *["0.5"] * 20], "pass --force"),
+    (["map", "--stagger", "0:60:5", "--workers", "100000"], "--workers"),   # a fork bomb before
 ])
 def test_work_beyond_sane_limits_is_refused_before_it_starts(capsys, argv, fragment):
     """Issue 14: no upper bounds. Each of these is refused at once, in one line, with status 2."""

@@ -205,7 +205,7 @@ SCHEMA["map"] = {
                  choices=("state-space", "exact")),
     "u_bar_design": Key("float", None, "design reduced velocity: the flutter boundary u_bar = u_bar_design",
                         minimum=0.0, strict=True, optional=True, example=2.5),
-    "workers": Key("int", 1, "worker processes (1: this process)", minimum=1),
+    "workers": Key("int", 1, "worker processes (1: this process), at most 64", minimum=1, maximum=64),
     "field": Key("str", "u_bar", "quantity of the contour chart",
                  choices=("u_bar", "k", "frequency", "nodal_diameter", "least_stable_damping", "fit_error")),
 }
