@@ -186,7 +186,7 @@ class SubsonicCascade:
         lo, hi = self._modes.sigma_range(k, rate)
         return self._g * (hi - lo) / TWO_PI + 2
 
-    def acoustic_resonances(self, beta, k_max):
+    def acoustic_resonances(self, beta, k_max, modes=False):
         """Reduced frequencies in (0, k_max] where a mode of phase angle ``beta`` is exactly cut off.
 
         k_res = (sigma_m / (2 M s_c)) (-M sin xi +- sqrt(1 - M^2 cos^2 xi)) for
@@ -198,11 +198,13 @@ class SubsonicCascade:
             Interblade phase angle, radians.
         k_max : float
             Largest reduced frequency, >= 0.
+        modes : bool
+            Also return the mode m of each resonance (sigma_m = beta + 2 pi m, beta as given).
 
         Returns
         -------
         ndarray of float
-            Sorted; empty for ``mach = 0``.
+            Sorted; empty for ``mach = 0``. With ``modes=True`` a pair (k_res, m), m an int array.
         """
         beta = float(real_array("beta", _no_bool("beta", beta), ndim=0,
                                 allowed="finite (interblade phase angle in radians)"))
@@ -210,7 +212,10 @@ class SubsonicCascade:
                                  allowed="finite and >= 0 (largest reduced frequency)"))
         if self._modes_count(beta, k_max) > 10 ** 6:
             raise ValueError(f"k_max = {k_max:g} would list more than a million resonances; ask for a smaller k_max")
-        return self._modes.resonances(beta, k_max)[0]
+        if not isinstance(modes, (bool, np.bool_)):
+            raise TypeError(f"modes must be True or False; got {modes!r}")
+        k_res, m = self._modes.resonances(beta, k_max)
+        return (k_res, m.astype(int)) if modes else k_res
 
     def _modes_count(self, beta, k_max):
         if self.mach == 0.0:
