@@ -75,6 +75,71 @@ class TabulatedAero:
         self.full_period = beta[-1] - beta[0] >= TWO_PI - 1e-9
         self._interp = RegularGridInterpolator((k, beta), A.reshape(k.size, beta.size, 4),
                                                method=method, bounds_error=False, fill_value=None)
+        self._resonances = None          # the source model's acoustic_resonances (from_model)
+
+    @classmethod
+    def from_model(cls, aero, k, beta, axis=0.0, method="linear", periodic=False, refine_resonances=True,
+                   n_refine=6):
+        """Tabulate an aerodynamic model on a (k, beta) grid, refined near its acoustic resonances.
+
+        A compressible row's coefficients have a square-root cusp in k at every acoustic resonance
+        (docs/theory.md (C16), (C19)); a table interpolates it well only with points close to it.
+        With ``refine_resonances`` the k grid gets, for every resonance k_r of every grid angle
+        (``aero.acoustic_resonances``), the points k_r and k_r (1 +- d) for ``n_refine``
+        relative distances d from 1e-4 to 0.1 (geometric), within the grid's range. The table
+        keeps the model's ``acoustic_resonances``, so that fits of it know where the cusps are.
+
+        Parameters
+        ----------
+        aero : AeroModel
+            Any model with ``coefficients(k, beta, axis)``.
+        k, beta, axis, method, periodic
+            As the constructor (the table is made about ``axis``).
+        refine_resonances : bool
+        n_refine : int
+            Relative distances per side of each resonance (1..20).
+
+        Returns
+        -------
+        TabulatedAero
+        """
+        import warnings
+
+        from .._validate import aero_model, integer
+        from .._warnings import AcousticResonanceWarning
+        aero = aero_model(aero)
+        k = np.unique(real_array("k", k, minimum=0.0, ndim=1, allowed="a 1-d grid of finite reduced frequencies >= 0"))
+        beta = real_array("beta", beta, ndim=1, allowed="a 1-d grid of finite phase angles in radians")
+        n_refine = integer("n_refine", n_refine, minimum=1, maximum=20)
+        if not isinstance(refine_resonances, (bool, np.bool_)):
+            raise TypeError(f"refine_resonances must be True or False; got {refine_resonances!r}")
+        finder = getattr(aero, "acoustic_resonances", None)
+        if refine_resonances and finder is not None and k.size >= 2:
+            d = np.geomspace(1e-4, 0.1, n_refine)
+            extra = []
+            for b in beta:
+                for kr in np.atleast_1d(finder(float(b), float(k[-1]))):
+                    extra.append(kr * np.concatenate([1.0 - d, [1.0], 1.0 + d]))
+            if extra:
+                pts = np.concatenate(extra)
+                k = np.unique(np.concatenate([k, pts[(pts >= k[0]) & (pts <= k[-1])]]))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", AcousticResonanceWarning)    # the cusps are sampled on purpose
+            A = np.asarray(aero.coefficients(k[:, None], beta[None, :], axis=axis))
+        table = cls(k, beta, A, axis=axis, method=method, periodic=periodic)
+        table._resonances = finder
+        return table
+
+    def acoustic_resonances(self, beta, k_max, modes=False):
+        """The source model's acoustic resonances (:meth:`from_model`); none for a user table."""
+        if self._resonances is None:
+            return (np.empty(0), np.empty(0, dtype=int)) if modes else np.empty(0)
+        try:
+            return self._resonances(beta, k_max, modes=modes)
+        except TypeError:
+            if modes:
+                raise
+            return self._resonances(beta, k_max)
 
     def coefficients(self, k, beta=0.0, axis=0.0):
         """Interpolated coefficients, shape broadcast(k, beta).shape + (2, 2).
