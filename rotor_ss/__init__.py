@@ -30,10 +30,14 @@ from .mistuning import *  # noqa: F401,F403
 from . import influence, disk
 from .influence import *  # noqa: F401,F403
 from .disk import *  # noqa: F401,F403
+from . import resonance, compressible
+from .resonance import *  # noqa: F401,F403
+from .compressible import *  # noqa: F401,F403
 
 __version__ = "0.1.0"
 
 __all__ = (["AcousticResonanceWarning", "FitRangeWarning", "QuasiSteadyWarning", "RotorSSWarning", "TransientAero", "fit_transient",
             "transient_from_rational_theodorsen", "JONES_THEODORSEN", "THESIS_THEODORSEN"]
            + list(_aero_all) + multiblade.__all__ + rotor.__all__ + model.__all__ + flutter.__all__
-           + response.__all__ + travelingwave.__all__ + mistuning.__all__ + influence.__all__ + disk.__all__)
+           + response.__all__ + travelingwave.__all__ + mistuning.__all__ + influence.__all__ + disk.__all__
+           + resonance.__all__ + compressible.__all__)
