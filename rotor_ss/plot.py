@@ -28,6 +28,10 @@ function                          figure                                      ta
 :func:`impulse_plot`              thesis Figure 23                            ``TimeResponseData``
 ================================  ==========================================  ============================
 
+Compressible flow (issue 11): :func:`damping_against_phase_plot` (zeta_A against the interblade phase
+angle at several Mach numbers with the acoustic resonances marked, from ``damping_against_phase``) and
+:func:`mach_flutter_plot` (flutter speed against Mach number, from ``mach_sweep``).
+
 matplotlib is imported when a function is called, not with the module.
 """
 
@@ -42,6 +46,7 @@ __all__ = [
     "CoefficientComparison", "coefficient_comparison", "coefficient_plot",
     "damping_sweep_plot", "damping_vs_phase_plot", "decay_rate_plot", "static_unbalance_plot",
     "kussner_plot", "frequency_response_plot", "modal_response_plot", "impulse_plot", "save",
+    "damping_against_phase_plot", "mach_flutter_plot",
 ]
 
 TYPE_NAMES = {(0, 0): "A_A", (0, 1): "A_B", (1, 0): "A_C", (1, 1): "A_D"}
@@ -857,3 +862,77 @@ def impulse_plot(response, envelope=True, title=None, ax=None):
         axes[1, 0].legend(fontsize=7, ncol=3)
         axes[1, 0].grid(True, alpha=0.3)
     return _control_plot(fig, axes)
+
+
+# ---------------------------------------------------------------- compressible flow (issue 11)
+def damping_against_phase_plot(result, ax=None, title=None):
+    """Aerodynamic damping against interblade phase angle at several Mach numbers, resonances marked.
+
+    The field's standard picture of single-degree-of-freedom flutter of a compressible row: one
+    curve zeta_A(beta) per Mach number at one reduced frequency, and at each Mach number the two
+    phase angles where that frequency is an acoustic resonance (docs/theory.md (C21)) as dotted
+    lines in the curve's colour; between them one acoustic mode is cut on (radiates). zeta_A < 0
+    is flutter without structural damping (thesis (B7)).
+
+    Parameters
+    ----------
+    result : PhaseDamping
+        From :func:`rotor_ss.damping_against_phase`.
+
+    Returns
+    -------
+    control.ControlPlot
+    """
+    fig, axes = _axes(ax, figsize=(7.5, 4.6))
+    a = axes[0, 0]
+    for c, (m, b, z, marks) in enumerate(zip(result.mach, np.atleast_2d(result.beta), result.zeta,
+                                             result.resonant_beta)):
+        order = np.argsort(b)
+        a.plot(np.rad2deg(b[order]), z[order], color=f"C{c % 10}", label=f"M = {m:g}")
+        for b in np.rad2deg(marks):
+            a.axvline(b, color=f"C{c % 10}", lw=0.9, ls=":")
+    a.axhline(0.0, color="k", lw=0.8)
+    a.axvline(0.0, color="0.6", lw=0.6)
+    a.set_xlabel("interblade phase angle beta, deg (> 0 forward, < 0 backward)")
+    a.set_ylabel(f"aerodynamic damping zeta_A ({result.dof})")
+    a.set_xlim(-180, 180)
+    a.set_xticks(np.arange(-180, 181, 45))
+    a.grid(True, alpha=0.3)
+    a.set_title(title or f"k = {result.k:g}; dotted: acoustic resonances (one mode cut on between them)",
+                fontsize=9)
+    leg = a.legend(fontsize=8)
+    return _control_plot(fig, axes, legend=leg)
+
+
+def mach_flutter_plot(sweep, ax=None, title=None):
+    """Flutter speed u_bar against Mach number, one curve per rotor (docs/theory.md section 8).
+
+    Each point is marked with the dominant interblade phase angle of its flutter mode (the
+    critical wave changes with Mach number near acoustic resonances).
+
+    Parameters
+    ----------
+    sweep : MachSweep
+        From :func:`rotor_ss.mach_sweep`.
+
+    Returns
+    -------
+    control.ControlPlot
+    """
+    fig, axes = _axes(ax, figsize=(7, 4.6))
+    a = axes[0, 0]
+    u = sweep.u_bar
+    phase = sweep.interblade_phase_deg
+    styles = ["o-", "s--", "^-."]
+    for i, name in enumerate(sweep.names):
+        a.plot(sweep.mach, u[i], styles[i % 3], color=f"C{i % 10}", label=name, ms=5)
+        for m, uu, ph in zip(sweep.mach, u[i], phase[i]):
+            if np.isfinite(uu) and i == 0:
+                a.annotate(f"{ph:.0f}", (m, uu), textcoords="offset points", xytext=(4, 4), fontsize=7)
+    a.set_xlabel("Mach number M")
+    a.set_ylabel("flutter speed u_bar = U / (omega_0 b)")
+    a.grid(True, alpha=0.3)
+    a.set_title(title or f"flutter speed against Mach number ({sweep.method}; labels: beta of the first rotor, deg)",
+                fontsize=9)
+    leg = a.legend(fontsize=8)
+    return _control_plot(fig, axes, legend=leg)
