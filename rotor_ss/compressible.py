@@ -45,11 +45,18 @@ from .model import cascade_matrices
 from .multiblade import fold_beta, traveling_wave_angles
 from .resonance import AcousticResonance, fit_near, nearest_resonance, resonant_phase_angles
 
-__all__ = ["aero_at_mach", "MachFlutterResult", "mach_flutter", "operating_line_flutter", "MachSweep",
+__all__ = ["aero_at_mach", "MachFlutterResult", "unstable_ranges", "mach_flutter", "operating_line_flutter", "MachSweep",
            "mach_sweep", "PhaseDamping", "damping_against_phase"]
 
 #: Largest Mach number an operating line is followed to by default.
 MACH_MAX = 0.95
+
+
+def _not_bool(name, value):
+    """Refuse True/False where a number is meant (numpy would read them as 1 and 0)."""
+    if isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be a real number, not a bool; got {value!r}")
+    return value
 
 
 def aero_at_mach(aero, mach):
@@ -119,21 +126,71 @@ class MachFlutterResult(FlutterResult):
     line: tuple = ()
     notes: tuple = ()
 
+    @property
+    def unstable_ranges(self):
+        """Reduced-velocity intervals (u_on, u_off) where some branch is unstable, from the neutral
+        points of the frequency-domain route (u_off = inf: unstable to the end of the search). A
+        finite interval below the last onset is a bubble: a narrow instability that restabilizes
+        (in compressible rows, next to acoustic resonances)."""
+        return unstable_ranges(self.neutral_points)
+
     def as_dict(self):
         """:meth:`FlutterResult.as_dict` plus mach, frequency_mach, the nearest resonance and its side,
-        fit_error, limit and notes."""
+        fit_error, limit, notes and the unstable ranges."""
         out = super().as_dict()
         out.update({"mach": None if math.isnan(self.mach) else float(self.mach),
                     "frequency_mach": self.frequency_mach,
                     "resonance": None if self.resonance is None else self.resonance.as_dict(),
                     "resonance_side": self.resonance_side,
-                    "fit_error": self.fit_error, "limit": self.limit, "notes": list(self.notes)})
+                    "fit_error": self.fit_error, "limit": self.limit, "notes": list(self.notes),
+                    "unstable_ranges": [[a, None if np.isinf(b) else b] for a, b in self.unstable_ranges]})
         return out
 
     def __repr__(self):
         base = super().__repr__()[:-1]
         res = "" if self.resonance is None else f", {self.resonance_side} resonance k = {self.resonance.k:.6g}"
         return f"{base}, mach={self.mach:.6g}{res})" if self.found else f"{base}, limit={self.limit!r})"
+
+
+def unstable_ranges(neutral_points):
+    """Union of the reduced-velocity intervals in which a branch is unstable, from neutral points.
+
+    Each branch is unstable from an onset to its next restabilization (or to the end); a branch
+    whose first neutral point restabilizes was unstable from the start (u = 0).
+
+    Parameters
+    ----------
+    neutral_points : list of dict
+        ``u_bar``, ``onset``, ``branch`` (as :attr:`FlutterResult.neutral_points`).
+
+    Returns
+    -------
+    list of (float, float)
+        Sorted, disjoint; inf for an open end.
+    """
+    by_branch = {}
+    for p in neutral_points:
+        by_branch.setdefault(p["branch"], []).append(p)
+    spans = []
+    for pts in by_branch.values():
+        pts = sorted(pts, key=lambda p: p["u_bar"])
+        start = 0.0 if not pts[0]["onset"] else None
+        for p in pts:
+            if p["onset"] and start is None:
+                start = p["u_bar"]
+            elif not p["onset"] and start is not None:
+                spans.append((start, p["u_bar"]))
+                start = None
+        if start is not None:
+            spans.append((start, np.inf))
+    spans.sort()
+    merged = []
+    for a, b in spans:
+        if merged and a <= merged[-1][1]:
+            merged[-1] = (merged[-1][0], max(merged[-1][1], b))
+        else:
+            merged.append((a, b))
+    return [(float(a), float(b)) for a, b in merged]
 
 
 def _promote(res, mach, aero, frequency_mach=None, **extra):
@@ -293,7 +350,7 @@ def operating_line_flutter(rotor, aero, frequency_mach, axis=0.5, method="freque
         at its first point. ``line`` holds the scan.
     """
     check_rotor(rotor)
-    fm = positive_scalar("frequency_mach", frequency_mach,
+    fm = positive_scalar("frequency_mach", _not_bool("frequency_mach", frequency_mach),
                          allowed="finite and > 0 (omega_0 b / a, the Mach number per unit reduced velocity)")
     method = choice("method", method, ("frequency-domain", "state-space"))
     rng = real_array("u_bar_range", u_bar_range, minimum=0.0, strict=True, ndim=1,

@@ -907,8 +907,11 @@ def damping_against_phase_plot(result, ax=None, title=None):
 def mach_flutter_plot(sweep, ax=None, title=None):
     """Flutter speed u_bar against Mach number, one curve per rotor (docs/theory.md section 8).
 
-    Each point is marked with the dominant interblade phase angle of its flutter mode (the
-    critical wave changes with Mach number near acoustic resonances).
+    The line is the lowest flutter onset at each Mach number (the conservative flutter speed),
+    each point labelled (first rotor) with the dominant interblade phase angle of its mode (the
+    critical wave changes with Mach number near acoustic resonances). Where a narrow instability
+    restabilizes (a bubble next to a resonance) the unstable range is drawn as a bar and the onset of
+    the instability that persists as an open marker.
 
     Parameters
     ----------
@@ -926,6 +929,13 @@ def mach_flutter_plot(sweep, ax=None, title=None):
     styles = ["o-", "s--", "^-."]
     for i, name in enumerate(sweep.names):
         a.plot(sweep.mach, u[i], styles[i % 3], color=f"C{i % 10}", label=name, ms=5)
+        for m, res in zip(sweep.mach, sweep.results[i]):
+            spans = getattr(res, "unstable_ranges", [])
+            for lo_, hi_ in spans:
+                if np.isfinite(hi_):
+                    a.plot([m, m], [lo_, hi_], color=f"C{i % 10}", lw=4, alpha=0.5, solid_capstyle="butt")
+            if len(spans) > 1 and np.isinf(spans[-1][1]):
+                a.plot([m], [spans[-1][0]], styles[i % 3][0], color=f"C{i % 10}", mfc="none", ms=7)
         for m, uu, ph in zip(sweep.mach, u[i], phase[i]):
             if np.isfinite(uu) and i == 0:
                 a.annotate(f"{ph:.0f}", (m, uu), textcoords="offset points", xytext=(4, 4), fontsize=7)

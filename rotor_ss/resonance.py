@@ -205,7 +205,7 @@ def nearest_resonance(aero, k, beta, k_max=None):
     return best, ("below" if k < best.k else "above")
 
 
-def resonance_window(aero, beta, k, ratio=1.6, margin=0.05, k_bounds=(0.0, np.inf)):
+def resonance_window(aero, beta, k, ratio=1.3, margin=0.25, k_bounds=(0.0, np.inf)):
     """A reduced-frequency window around ``k`` that keeps away from the resonances of the fitted waves.
 
     The window starts as [k / ratio, k ratio] (from 0 when k / ratio is below 0.05 k ratio, so that
@@ -260,7 +260,7 @@ def resonance_window(aero, beta, k, ratio=1.6, margin=0.05, k_bounds=(0.0, np.in
     return float(lo), float(hi)
 
 
-def fit_near(aero, beta, k, axis=0.0, lags=3, ratio=1.6, margin=0.05, n_k=41, **options):
+def fit_near(aero, beta, k, axis=0.0, lags=3, ratio=1.3, margin=0.25, n_k=21, **options):
     """A least-squares transient fit on the resonance-free window around ``k`` (:func:`resonance_window`).
 
     This is how to get an accurate StateSpace model of a compressible row near a frequency of

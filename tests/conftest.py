@@ -15,3 +15,20 @@ def cascade45():
 def cascade0():
     """s/c = 1, stagger 0 (Tables 1, 3d)."""
     return rs.WhiteheadCascade(gap_chord=1.0, stagger_deg=0.0)
+
+
+# ---------------------------------------------------------------- compressible chain (issue 11)
+@pytest.fixture(scope="session")
+def subsonic45():
+    """The thesis's cascade at M = 0.5 (s/c = 1, stagger 45 deg): the 40 deg wave resonates at k = 0.406."""
+    return rs.SubsonicCascade(gap_chord=1.0, stagger_deg=45.0, mach=0.5)
+
+
+@pytest.fixture(scope="session")
+def thesis_rotor_mach05(subsonic45):
+    """The thesis's tuned rotor (N = 9, nu = 86.2, midchord) at M = 0.5 by both routes:
+    (frequency-domain result, state-space result with its windowed fit)."""
+    rotor = rs.Rotor(9, inertia_ratio=86.2)
+    exact = rs.mach_flutter(rotor, subsonic45, 0.5, axis=0.5, k_range=(0.1, 1.5), n_k=60)
+    ss = rs.mach_flutter(rotor, subsonic45, 0.5, axis=0.5, method="state-space", k_guess=exact.k)
+    return exact, ss
