@@ -23,8 +23,8 @@ point). Two routes, which must agree (``tests/test_operating_line.py``):
 
 :func:`mach_flutter` is the constant-Mach problem by either route; :func:`mach_sweep` the flutter
 speed against Mach number of several rotors (the thesis's tuned, one-blade and alternately mistuned
-rotors, docs/theory.md section 8); :func:`damping_against_phase` the aerodynamic damping of every
-traveling wave at several Mach numbers with the acoustic resonances marked.
+rotors, docs/theory.md section 7, "Through the chain"); :func:`damping_against_phase` the aerodynamic
+damping of every traveling wave at several Mach numbers with the acoustic resonances marked.
 """
 
 from __future__ import annotations
@@ -45,8 +45,8 @@ from .model import cascade_matrices
 from .multiblade import fold_beta, traveling_wave_angles
 from .resonance import AcousticResonance, fit_near, nearest_resonance, resonant_phase_angles
 
-__all__ = ["aero_at_mach", "MachFlutterResult", "unstable_ranges", "mach_flutter", "operating_line_flutter", "MachSweep",
-           "mach_sweep", "PhaseDamping", "damping_against_phase"]
+__all__ = ["aero_at_mach", "MachFlutterResult", "unstable_ranges", "mach_flutter", "operating_line_flutter",
+           "MachSweep", "mach_sweep", "PhaseDamping", "damping_against_phase"]
 
 #: Largest Mach number an operating line is followed to by default.
 MACH_MAX = 0.95
@@ -366,8 +366,8 @@ def operating_line_flutter(rotor, aero, frequency_mach, axis=0.5, method="freque
     u_hi = min(float(rng[1]), u_sonic)
     limit = "mach" if u_sonic < rng[1] else "u_bar"
     if u_hi <= u_lo:
-        raise ValueError(f"the operating line M = {fm:g} u_bar reaches mach_max = {mach_max:g} at u_bar = {u_sonic:.4g}, "
-                         f"below u_bar_range[0] = {u_lo:g}: nothing subsonic to search")
+        raise ValueError(f"the operating line M = {fm:g} u_bar reaches mach_max = {mach_max:g} at u_bar = "
+                         f"{u_sonic:.4g}, below u_bar_range[0] = {u_lo:g}: nothing subsonic to search")
     aero_at_mach(aero, 0.0)                        # refuse an unusable model before any work
     if method == "frequency-domain":
         return _line_exact(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan, xtol, k_range, n_k)
@@ -554,7 +554,7 @@ def _line_state_space(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan
 # ------------------------------------------------------------------ flutter speed against Mach number
 @dataclass(frozen=True, eq=False)
 class MachSweep:
-    """Flutter speed of several rotors against Mach number (docs/theory.md section 8).
+    """Flutter speed of several rotors against Mach number (docs/theory.md section 7, "Through the chain").
 
     Attributes
     ----------

@@ -1,4 +1,6 @@
-"""Acoustic resonances of a compressible row, seen from the rest of the chain (docs/theory.md section 8).
+"""Acoustic resonances of a compressible row, seen from the rest of the chain.
+
+docs/theory.md section 7, "Through the chain", (C21)-(C23).
 
 An aerodynamic model of a compressible row (:class:`rotor_ss.SubsonicCascade`, or a
 :class:`rotor_ss.TabulatedAero` made from one) says where a mode of the row is exactly cut off
@@ -17,6 +19,8 @@ compromise, everywhere (docs/theory.md (C22)). This module answers, for any mode
   every resonance of the fitted waves (docs/theory.md (C23)), so that a least-squares fit on it is
   accurate where it matters;
 * :func:`fit_near` - that fit;
+* :func:`resonance_refined_grid` - a k grid for flutter scans that closes in on every resonance, where
+  narrow bands of negative aerodynamic damping live;
 * :func:`fit_resonance_check` - which resonances a finished fit crossed, and its error there,
   with an :class:`~rotor_ss.AcousticResonanceWarning` when it exceeds a threshold (1e-3).
 """
@@ -33,7 +37,8 @@ from ._validate import aero_model, check_fit, nonnegative_scalar, positive_scala
 from ._warnings import AcousticResonanceWarning
 from .multiblade import phase_angles
 
-__all__ = ["AcousticResonance", "resonant_phase_angles", "resonances_in_range", "nearest_resonance", "resonance_window", "fit_near",
+__all__ = ["AcousticResonance", "resonant_phase_angles", "resonances_in_range", "nearest_resonance", "resonance_window",
+           "resonance_refined_grid", "fit_near",
            "fit_resonance_check", "FIT_RESONANCE_TOLERANCE"]
 
 TWO_PI = 2.0 * np.pi
@@ -258,6 +263,49 @@ def resonance_window(aero, beta, k, ratio=1.3, margin=0.25, k_bounds=(0.0, np.in
         else:
             lo = max(lo, res.k * (1.0 + margin))
     return float(lo), float(hi)
+
+
+def resonance_refined_grid(aero, beta, k_range, n_k, n_refine=8, width=0.05):
+    """A log-spaced reduced-frequency grid with points closing in on every resonance of the waves ``beta``.
+
+    Next to an acoustic resonance a wave's aerodynamic damping can change sign within a band of a few
+    per cent in k (docs/theory.md (C21), section 7 "Through the chain"), narrower than the step of a
+    log-spaced grid: a flutter scan on such a grid can step over it. The grid gets, for every resonance
+    k_r of every wave in ``beta`` inside ``k_range``, the points k_r (1 +- d) for ``n_refine`` relative
+    distances d from 1e-4 to ``width`` (geometric); k_r itself is left out (the coefficients are finite
+    there, but a scan gains nothing from it).
+
+    Parameters
+    ----------
+    aero : AeroModel
+    beta : array_like
+        Traveling-wave phase angles (radians), e.g. 2 pi r / N for r = 0..N-1 (both directions).
+    k_range : (float, float)
+        0 < k_min < k_max.
+    n_k : int
+        Points of the log-spaced base grid (>= 2).
+
+    Returns
+    -------
+    ndarray
+        Sorted, distinct.
+    """
+    from ._validate import integer
+    lo, hi = _k_range(k_range)
+    if not lo > 0:
+        raise ValueError(f"k_range must start above 0 for a log-spaced grid; got {k_range!r}")
+    n_k = integer("n_k", n_k, minimum=2)
+    n_refine = integer("n_refine", n_refine, minimum=1, maximum=40)
+    width = float(real_array("width", width, ndim=0, minimum=0.0, strict=True, maximum=0.5,
+                             allowed="a relative distance in (0, 0.5]"))
+    grid = [np.geomspace(lo, hi, n_k)]
+    d = np.geomspace(1e-4, width, n_refine)
+    beta = np.atleast_1d(real_array("beta", beta, ndim=(0, 1), allowed="finite phase angles (radians)"))
+    for b in beta:
+        for r in _wave_resonances(aero, b, hi * (1.0 + width)):
+            pts = r.k * np.concatenate([1.0 - d, 1.0 + d])
+            grid.append(pts[(pts >= lo) & (pts <= hi)])
+    return np.unique(np.concatenate(grid))
 
 
 def fit_near(aero, beta, k, axis=0.0, lags=3, ratio=1.3, margin=0.25, n_k=21, **options):
