@@ -51,6 +51,13 @@ EXPECTED = {
         "engine order 1 excites nodal diameter 1, backward wave",  # (4-11), (4-12)
         "same poles as rs.blades_on_disk: True",                   # interconnect = the model's own assembly
     ],
+    "lab_4_compressibility_and_acoustic_resonance": [
+        "M = 0.5: A_B(k = 0) = 1.1547 (Prandtl-Glauert 1.1547)",   # (C12): loads / sqrt(1 - M^2) at k = 0
+        "40 deg wave: mode m = 0 resonates at k = 0.4062",          # (C16), DESIGN.md
+        "cut-on modes at k = 0.40: [], at k = 0.41: [0]",          # the mode radiates above its resonance
+        "crosses +40 deg at k = 0.4062; -40 deg at k = 0.8999",     # both waves of the standing-wave pair
+        "frequency domain u_bar = 3.4792 (80 deg, k = 0.2660), state space u_bar = 3.4792",   # two routes
+    ],
 }
 
 
