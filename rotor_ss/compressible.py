@@ -264,7 +264,7 @@ def mach_flutter(rotor, aero, mach=None, axis=0.5, method="frequency-domain", u_
 def _state_space_at(rotor, model, mach, axis, k_c, lags, ratio, margin, n_k_fit, u_bar_range, g_init=None):
     """State-space flutter near k_c at one Mach number: windowed fit, find_flutter in the window's speeds."""
     beta = _fit_angles(rotor)
-    gamma = rotor.frequency_ratio
+    g_lo, g_hi = _lowest_frequency(rotor), _highest_frequency(rotor)
     lo_u, hi_u = float(u_bar_range[0]), float(u_bar_range[1])
     res = None
     for _ in range(4):
@@ -272,8 +272,8 @@ def _state_space_at(rotor, model, mach, axis, k_c, lags, ratio, margin, n_k_fit,
                        **({} if g_init is None else {"g_init": g_init}))
         k_lo, k_hi = fit.k_range
         # the speeds whose frequencies (about gamma / u_bar, within the aerodynamic shift) the window holds
-        u_a = max(lo_u, 0.9 * gamma.min() / k_hi)
-        u_b = min(hi_u, 1.1 * gamma.max() / k_lo) if k_lo > 0 else hi_u
+        u_a = max(lo_u, 0.9 * g_lo / k_hi)
+        u_b = min(hi_u, 1.1 * g_hi / k_lo) if k_lo > 0 else hi_u
         if not np.isfinite(u_b):
             u_b = 20.0 * u_a
         with warnings.catch_warnings():
@@ -293,9 +293,12 @@ def _state_space_at(rotor, model, mach, axis, k_c, lags, ratio, margin, n_k_fit,
 def _line_state_exact(rotor, model, axis, u, k_range, n_k):
     """Stability of the point u of the line from the neutral points of the constant-M k method (C25).
 
-    Returns (unstable, onsets) with onsets the onset points (dicts) of the branches unstable at u.
+    Returns (unstable, onsets, all_onsets, result): the onset points (dicts) of the branches unstable
+    at u, every onset point at this Mach number (to follow an onset curve from either side of the
+    line), and the frequency-domain result.
     """
     res = frequency_domain_flutter(rotor, model, axis=axis, u_bar_range=(0.0, np.inf), k_range=k_range, n_k=n_k)
+    every = [p for p in res.neutral_points if p["onset"]]
     by_branch = {}
     for p in res.neutral_points:
         by_branch.setdefault(p["branch"], []).append(p)
@@ -308,7 +311,7 @@ def _line_state_exact(rotor, model, axis, u, k_range, n_k):
                 onsets.append(below[-1])
         elif not pts[0]["onset"]:                  # the branch restabilizes later: unstable from the start
             onsets.append({"u_bar": 0.0, "k": np.inf, "frequency": np.nan, "onset": True, "branch": pts[0]["branch"]})
-    return bool(onsets), onsets
+    return bool(onsets), onsets, every, res
 
 
 def operating_line_flutter(rotor, aero, frequency_mach, axis=0.5, method="frequency-domain",
@@ -386,8 +389,9 @@ def _line_exact(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan, xtol
     kr = real_array("k_range", k_range, minimum=0.0, strict=True, ndim=1, allowed="(k_min, k_max) > 0")
     if kr.size != 2 or not kr[1] > kr[0]:
         raise ValueError(f"k_range must be (k_min, k_max) with k_max > k_min > 0; got {k_range!r}")
-    # the line's frequencies are about gamma / u_bar: below that the k method need not look
-    k_min = max(float(kr[0]), 0.5 * rotor.frequency_ratio.min() / u_hi)
+    # the line's frequencies are about gamma / u_bar (the lowest structural frequency, shifted by the
+    # airloads by less than a half): below that the k method need not look
+    k_min = max(float(kr[0]), 0.5 * _lowest_frequency(rotor) / u_hi)
     k_rng = (min(k_min, 0.5 * float(kr[1])), float(kr[1]))
     cache = {}
 
@@ -400,25 +404,24 @@ def _line_exact(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan, xtol
     line = []
     first = None
     for u in grid:
-        unstable, _ = state(float(u))
+        unstable = state(float(u))[0]
         line.append({"u_bar": float(u), "mach": float(u * fm), "unstable": unstable})
         if unstable:
             first = len(line) - 1
             break
     line = tuple(line)
-    if first is None:
-        res = frequency_domain_flutter(rotor, aero_at_mach(aero, u_hi * fm), axis=axis, u_bar_range=(u_hi, np.inf),
-                                       k_range=k_rng, n_k=n_k)
-        stable = _stable_result(res, u_lo, u_hi)
-        return _promote(stable, u_hi * fm, aero_at_mach(aero, u_hi * fm), fm, limit=limit, line=line,
-                        notes=(_limit_note(limit, fm, u_hi, mach_max),))
-    if first == 0:
-        res = frequency_domain_flutter(rotor, aero_at_mach(aero, u_lo * fm), axis=axis, k_range=k_rng, n_k=n_k)
-        empty = dataclasses.replace(_stable_result(res, u_lo, u_hi), kind="unstable")
-        return _promote(empty, u_lo * fm, aero_at_mach(aero, u_lo * fm), fm, line=line,
-                        notes=(f"the operating line is unstable already at u_bar = {u_lo:g}; lower u_bar_range[0]",))
+    if first is None or first == 0:
+        u_end = u_hi if first is None else u_lo
+        res = state(float(grid[-1] if first is None else grid[0]))[3]
+        end = _stable_result(res, u_lo, u_hi)
+        if first is None:
+            return _promote(end, u_end * fm, aero_at_mach(aero, u_end * fm), fm, limit=limit, line=line,
+                            notes=(_limit_note(limit, fm, u_hi, mach_max),))
+        return _promote(dataclasses.replace(end, kind="unstable"), u_end * fm, aero_at_mach(aero, u_end * fm), fm,
+                        line=line, notes=(f"the operating line is unstable already at u_bar = {u_lo:g}; "
+                                          "lower u_bar_range[0]",))
     a, b = float(grid[first - 1]), float(grid[first])
-    _, onsets = state(b)
+    onsets = state(b)[1]
     roots = []
     for target in onsets:
         root = _refine_onset(lambda u: state(u), a, b, target, xtol)
@@ -448,13 +451,11 @@ def _refine_onset(state, a, b, target, xtol):
     last = dict(target)
 
     def onset_speed(u):
-        _, onsets = state(u)
-        cand = [p for p in onsets if np.isfinite(p["k"])]
+        """The onset point at M(u) nearest the last one followed (relative distance in k and u_bar)."""
+        cand = state(u)[2]
         if not cand:
             return None
-        best = min(cand, key=lambda p: abs(p["k"] / last["k"] - 1) + abs(p["u_bar"] / last["u_bar"] - 1)
-                   if np.isfinite(last["k"]) else p["u_bar"])
-        return best
+        return min(cand, key=lambda p: abs(p["k"] / last["k"] - 1) + abs(p["u_bar"] / last["u_bar"] - 1))
 
     if not np.isfinite(target["k"]):
         return None
@@ -462,18 +463,39 @@ def _refine_onset(state, a, b, target, xtol):
     def h(u):
         p = onset_speed(u)
         if p is None:
-            return -1.0 * max(1.0, u)              # no onset curve below the line: stable side
+            raise _CurveLost
         last.update(p)
         return u - p["u_bar"]
 
     try:
-        fa, fb = h(a), h(b)
-    except Exception:                              # pragma: no cover - defensive
+        fb = h(b)
+        fa = h(a)
+        if not (fa < 0 < fb):
+            return None                            # the curve does not cross the line in this bracket
+        last.update(target)
+        return brentq(h, a, b, xtol=xtol * max(1.0, b), rtol=1e-12)
+    except _CurveLost:                             # the onset curve ends inside the bracket
         return None
-    if not (fa < 0 < fb):
-        return None
-    last.update(target)
-    return brentq(h, a, b, xtol=xtol * max(1.0, b), rtol=1e-12)
+
+
+class _CurveLost(Exception):
+    """An onset curve followed along the operating line has no point at some Mach number."""
+
+
+def _frequencies(rotor):
+    """The uncoupled structural frequencies gamma of the rotor's blades (torsion, and bending if any)."""
+    gamma = rotor.frequency_ratio
+    if rotor.mass_ratio is not None:
+        gamma = np.concatenate([gamma, rotor.bending_frequency_ratio * rotor.frequency_ratio])
+    return gamma
+
+
+def _lowest_frequency(rotor):
+    return float(np.min(_frequencies(rotor)))
+
+
+def _highest_frequency(rotor):
+    return float(np.max(_frequencies(rotor)))
 
 
 def _stable_result(res, u_lo, u_hi):
