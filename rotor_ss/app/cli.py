@@ -39,7 +39,7 @@ import warnings
 
 import numpy as np
 
-from .output import AtomicDirectory
+from .output import AtomicDirectory, check_writable
 
 __all__ = ["main", "build_parser"]
 
@@ -76,9 +76,8 @@ def _emit_json(obj):
 
 
 def _use_agg():
-    import matplotlib
-    if "matplotlib.pyplot" not in sys.modules:
-        matplotlib.use("Agg")
+    from ..plot import use_agg
+    use_agg()
 
 
 def _write_figure(path, make):
@@ -114,7 +113,11 @@ _CASE_OPTIONS = {  # argparse dest -> (dotted config key, option text)
 
 
 def _case(args, extra=None):
-    """The validated case: defaults, then ``--config FILE``, then the command-line options."""
+    """The validated case: defaults, then ``--config FILE``, then the command-line options (and a figure's
+    folder checked writable before any work)."""
+    figure = getattr(args, "figure", None)
+    if figure:
+        check_writable(pathlib.Path(figure).parent)
     from .config import default_case, load_case
     case = load_case(args.config) if getattr(args, "config", None) else default_case()
     changes, labels = {}, {}
@@ -211,6 +214,8 @@ def _demo(args):
     from .. import plot
     from ..data.thesis_tables import SECTION_3_3, table_11_arrays
     t0 = time.perf_counter()
+    if not args.no_figures:
+        check_writable(args.out)                      # before the work, not after it
     case = _case(args)
     level = case["mistuning.level"]
     fit = case.fit()
@@ -279,12 +284,12 @@ def _demo(args):
             fig("flutter_modes.png", plot.flutter_mode_plot(results, title="Flutter modes"),
                 "flutter modes (thesis Figure 13)")
             levels = np.linspace(0.0, 2 * abs(level) if level else 0.1, 11)
-            base = cases["alternate"]
-            sweep = [rs.find_flutter(base.replace({"mistuning.level": float(lv)}).rotor()
-                                     if lv > 0 else rotors["tuned"], fit, (rng[0], max(rng[1], 12.0)))
-                     for lv in levels]
+            patterns = np.stack([rs.alternate_frequencies(rotors["tuned"].n_blades, 1.0 + lv) for lv in levels])
+            sweep = rs.flutter_sweep(rotors["tuned"], fit, patterns, (rng[0], max(rng[1], 12.0)),
+                                     through=case["mistuning.through"], progress=False)   # one batched sweep
             fig("flutter_vs_alternate_mistuning.png",
-                plot.flutter_sweep_plot(levels, sweep, title="Flutter against alternate mistuning (thesis Figure 12)"),
+                plot.flutter_sweep_plot(sweep, levels=levels,
+                                        title="Flutter against alternate mistuning (thesis Figure 12)"),
                 "flutter speed against alternate mistuning (thesis Figure 12)")
     seconds = time.perf_counter() - t0
     if args.json:
@@ -424,8 +429,7 @@ def _flutter(args):
     res = rs.find_flutter(rotor, fit, case.u_bar_range)
     exact = None
     if args.exact:
-        exact = rs.frequency_domain_flutter(rotor, case.aero(), axis=case["aero.axis"],
-                                            u_bar_range=case.u_bar_range)
+        exact = rs.frequency_domain_flutter(rotor, case.aero(), u_bar_range=case.u_bar_range)
     if args.figure:
         from .. import plot
         hi = max(case.u_bar_range[1] if not res.found else 1.3 * res.u_bar, 1.0)
@@ -563,7 +567,8 @@ def _impulse(args):
 # ------------------------------------------------------------------------------ reproduce
 def _reproduce(args):
     from .reproduce import reproduce
-    rep = reproduce(args.out, show_progress=None if not args.json else False)
+    check_writable(args.out)
+    rep = reproduce(args.out, show_progress=None if not args.json else False, quick=args.quick)
     summary = rep.summary()
     if args.json:
         _emit_json({"report": str(rep.report), "figures": list(rep.figures), "seconds": rep.seconds,
@@ -697,6 +702,9 @@ def build_parser():
             "comparisons.json and PNG figures in --out. Takes about a minute.")
     p.add_argument("--out", default="rotor_ss_reproduction", metavar="DIR",
                    help="output directory (default ./rotor_ss_reproduction; created)")
+    p.add_argument("--quick", action="store_true",
+                   help="draw the figures' curves on coarser grids (the same tables, compared numbers and "
+                        "figures, in about half the time)")
 
     p = add("config", _config, "print the documented configuration file, or check one",
             "Without options: print a TOML file with every key at its default and a comment in the documents' "

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._frozen import ReadOnly
 from .._validate import check_u_bar, integer, nonnegative_scalar
 from ..multiblade import traveling_wave_basis
 from .model import as_model
@@ -48,7 +49,7 @@ def whitehead_bound(n_blades):
 
 # ---------------------------------------------------------- damping regime
 @dataclass(frozen=True, eq=False)
-class DampingRegime:
+class DampingRegime(ReadOnly):
     """Modal damping of the tuned rotor's traveling waves and which side of Whitehead's assumption it is on.
 
     Attributes
@@ -144,7 +145,7 @@ def regime_of(model, u_bar, engine_order, rtol=0.02):
                          decay_rate=sigma, spread=spread, regime=regime, bound=bound, energy_bound=energy)
 
 
-def damping_regime(rotor, fit, u_bar, engine_order, *, through="inertia", axis=None, rtol=0.02):
+def damping_regime(rotor, fit, u_bar, engine_order, *, through="inertia", rtol=0.02):
     """Which damping regime a tuned rotor is in for an engine-order forcing (Whitehead vs Martel & Sanchez-Alvarez).
 
     Compares the decay rates -Re p of the tuned rotor's traveling waves
@@ -166,6 +167,6 @@ def damping_regime(rotor, fit, u_bar, engine_order, *, through="inertia", axis=N
     -------
     DampingRegime
     """
-    model = as_model(rotor, fit, through, axis)
+    model = as_model(rotor, fit, through)
     rtol = nonnegative_scalar("rtol", rtol, allowed="finite and >= 0 (relative spread of decay rates)")
     return regime_of(model, float(check_u_bar(u_bar)), engine_order, rtol)
