@@ -34,9 +34,12 @@ and call it.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from ._crossings import scan_crossings
+from ._warnings import AcousticResonanceWarning
 
 __all__ = ["quadratic_roots", "critical_root", "scan_flutter", "dugundji_matrix"]
 
@@ -133,6 +136,13 @@ def scan_flutter(aero, beta, k, M, C, K, *, grid=None, tol=1e-12):
         ``unstable_at_start`` (n_x, n_beta) bool: some physical root is unstable at the largest k;
         ``start_lam`` (n_x, n_beta) the least stable physical root there.
     """
+    with warnings.catch_warnings():
+        # the grid and its refinement sample next to acoustic resonances on purpose (issue 11)
+        warnings.simplefilter("ignore", AcousticResonanceWarning)
+        return _scan_flutter(aero, beta, k, M, C, K, grid=grid, tol=tol)
+
+
+def _scan_flutter(aero, beta, k, M, C, K, *, grid=None, tol=1e-12):
     n_beta = beta.size
     A_grid = aero(beta[:, None], k[None, :]) if grid is None else grid       # (n_beta, n_k, n, n)
     n = A_grid.shape[-1]

@@ -180,9 +180,18 @@ def aero_model(aero, name="aero"):
 DEFAULT_K = np.geomspace(0.02, 3.0, 100)
 
 
-def k_grid(k, name="k"):
-    """A 1-d grid of reduced frequencies > 0 with at least two points, returned sorted (None: DEFAULT_K)."""
+def k_grid(k, name="k", aero=None, beta=None):
+    """A 1-d grid of reduced frequencies > 0 with at least two points, returned sorted (None: DEFAULT_K).
+
+    With ``aero`` and ``beta`` the default grid closes in on every acoustic resonance of the waves
+    ``beta`` that the model reports (``aero.acoustic_resonances``; a compressible row): narrow bands of
+    negative aerodynamic damping live next to them, narrower than DEFAULT_K's step
+    (``rotor_ss.resonance.resonance_refined_grid``, docs/theory.md section 7, "Through the chain").
+    """
     if k is None:
+        if aero is not None and beta is not None and getattr(aero, "acoustic_resonances", None) is not None:
+            from .resonance import resonance_refined_grid
+            return resonance_refined_grid(aero, beta, (DEFAULT_K[0], DEFAULT_K[-1]), DEFAULT_K.size)
         return DEFAULT_K.copy()
     k = real_array(name, k, minimum=0.0, strict=True, ndim=1,
                    allowed="a 1-d grid of finite reduced frequencies omega b / V > 0")

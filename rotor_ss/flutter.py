@@ -45,6 +45,7 @@ from ._crossings import round_off, scan_crossings, track_branches
 from ._determinant import scan_flutter
 from ._validate import (aero_model, axis_of, check_axis, check_fit, check_rotor, check_u_bar, check_u_bar_range,
                         choice, complex_array, integer, k_grid, positive_scalar, real_array)
+from ._warnings import AcousticResonanceWarning
 from .model import BladeRowModel, cascade_matrices, traveling_wave_matrices
 from .multiblade import blade_operator, signed_beta, traveling_wave_angles, traveling_wave_basis, wave_direction
 from .transient import TransientAero
@@ -152,6 +153,10 @@ class FlutterResult(ReadOnly):
         The interblade phase angle the per-wave routes solved at (radians);
         None for the routes that find the wave from the mode (then
         ``interblade_phase`` is the dominant one of ``traveling_wave_content``).
+    fit_resonances : tuple of dict
+        State-space route: the acoustic resonances the fit crossed with an error above 1e-3
+        (``fit.info["resonances"]``, :func:`rotor_ss.fit_resonance_check`); find_flutter then warns
+        (AcousticResonanceWarning) that the result may be biased. Empty otherwise.
     """
 
     kind: str
@@ -169,6 +174,7 @@ class FlutterResult(ReadOnly):
     neutral_points: tuple = ()
     unstable_at_start: bool = False
     beta: float | None = None
+    fit_resonances: tuple = ()
 
     @classmethod
     def from_blade_vector(cls, kind, u_bar, eigenvalue, mode, blade_vector, n_dof, method, u_bar_range=(),
@@ -263,7 +269,8 @@ class FlutterResult(ReadOnly):
                 "interblade_phase_deg": self.interblade_phase_deg,
                 "blade_amplitude": None if self.blade_amplitude is None else self.blade_amplitude.tolist(),
                 "blade_phase_deg": None if self.blade_phase is None else np.rad2deg(self.blade_phase).tolist(),
-                "method": self.method, "unstable_at_start": bool(self.unstable_at_start)}
+                "method": self.method, "unstable_at_start": bool(self.unstable_at_start),
+                "fit_resonances": [dict(c) for c in self.fit_resonances]}
 
     @property
     def interblade_phase_deg(self):
@@ -552,15 +559,38 @@ def find_flutter(rotor, fit, u_bar_range=(0.0, 10.0), n_scan=41, xtol=1e-10, war
     neutral = [{"u_bar": float(u), "k": float(abs(p.imag) / u), "frequency": float(abs(p.imag)), "onset": bool(o),
                 "branch": int(b)} for u, p, o, b in zip(cr["x"], cr["value"], cr["onset"], cr["branch"])]
     onsets = np.flatnonzero(cr["onset"])
+    crossed = tuple(fit.info.get("resonances", ()))         # acoustic resonances the fit could not follow
     if not onsets.size:
-        return _empty("unstable" if unstable_start else "stable", (lo, hi), neutral=neutral,
-                      unstable_at_start=unstable_start)
-    i = onsets[np.argmin(cr["x"][onsets])]
-    res = flutter_mode(cm, float(cr["x"][i]), eigenvalue=cr["value"][i])
-    res = _replace(res, u_bar_range=(lo, hi), neutral_points=neutral, unstable_at_start=unstable_start)
-    if warn:                                  # divergence: k = 0, the fit's quasi-steady end
-        fit.check_k(res.k, what=f"{res.kind} reduced frequency")
+        res = _empty("unstable" if unstable_start else "stable", (lo, hi), neutral=neutral,
+                     unstable_at_start=unstable_start)
+        res = _replace(res, fit_resonances=crossed)
+    else:
+        i = onsets[np.argmin(cr["x"][onsets])]
+        res = flutter_mode(cm, float(cr["x"][i]), eigenvalue=cr["value"][i])
+        res = _replace(res, u_bar_range=(lo, hi), neutral_points=neutral, unstable_at_start=unstable_start,
+                       fit_resonances=crossed)
+        if warn:                                  # divergence: k = 0, the fit's quasi-steady end
+            fit.check_k(res.k, what=f"{res.kind} reduced frequency")
+    if warn and crossed:
+        _resonance_warning(res, crossed)
     return res
+
+
+def _resonance_warning(res, crossed):
+    """Say that a StateSpace flutter result stands on a fit that crossed acoustic resonances (issue 11)."""
+    worst = max(max(c["fit_error"], c["error_at_resonance"]) for c in crossed)
+    if res.found and res.k > 0:
+        near = min(crossed, key=lambda c: abs(res.k / c["k"] - 1))
+        where = (f"the flutter frequency k = {res.k:.4g} lies {'beyond' if res.k > near['k'] else 'below'} the "
+                 f"resonance of beta = {near['beta_deg']:.6g} deg at k = {near['k']:.6g} (relative distance "
+                 f"{abs(res.k / near['k'] - 1):.2g})")
+    else:
+        where = f"the search found {res.kind!r}, which the fit's error may decide"
+    names = ", ".join(f"{c['beta_deg']:.6g} deg at k = {c['k']:.6g}" for c in crossed[:4])
+    warnings.warn(f"find_flutter: the fit crossed acoustic resonances ({names}) with errors up to {worst:.2g}; "
+                  f"{where}. The StateSpace result may be biased: check it with rs.frequency_domain_flutter or "
+                  f"fit the window about the flutter frequency (rs.fit_near, rs.mach_flutter(method="
+                  f"'state-space'))", AcousticResonanceWarning, stacklevel=3)
 
 
 def _replace(res, **changes):
@@ -786,7 +816,7 @@ def frequency_domain_flutter(rotor, aero, u_bar_range=(0.0, np.inf), k=None, xto
     aero = aero_model(aero)
     axis = axis_of(rotor, aero)
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
-    k_grid_ = k_grid(k)
+    k_grid_ = k_grid(k, aero=aero, beta=traveling_wave_angles(rotor.n_blades))
     xtol = positive_scalar("xtol", xtol)
     n, d = rotor.n_blades, rotor.n_dof
     Ms, Cs, Ks = (block_diag(*X) for X in rotor.structural_matrices())

@@ -352,7 +352,8 @@ def fit_resonance_check(aero, fit, tolerance=FIT_RESONANCE_TOLERANCE, warn=True)
     found; at each the exact coefficients are compared with the fit's A+ (or A-) there, all four
     types. Where the fit's error, on its grid or at the resonance, exceeds ``tolerance`` an
     :class:`~rotor_ss.AcousticResonanceWarning` names the resonance and the error, with what to do
-    instead (docs/theory.md (C22), (C23)).
+    instead (docs/theory.md (C22), (C23)). :func:`rotor_ss.fit_transient` runs this check on every
+    fit of a model with ``acoustic_resonances`` and keeps its answer in ``fit.info["resonances"]``.
 
     Parameters
     ----------
@@ -370,6 +371,14 @@ def fit_resonance_check(aero, fit, tolerance=FIT_RESONANCE_TOLERANCE, warn=True)
         (of the wave), ``k``, ``mode``, ``phase_deg``, ``fit_error`` (the fit's largest error at that
         phase angle over its grid), ``error_at_resonance``.
     """
+    found = crossed_resonances(aero, fit, tolerance)
+    if warn:
+        warn_crossed(fit, found, stacklevel=2)
+    return found
+
+
+def crossed_resonances(aero, fit, tolerance=FIT_RESONANCE_TOLERANCE):
+    """:func:`fit_resonance_check` without the warning."""
     aero = aero_model(aero)
     check_fit(fit)
     tolerance = nonnegative_scalar("tolerance", tolerance)
@@ -396,17 +405,24 @@ def fit_resonance_check(aero, fit, tolerance=FIT_RESONANCE_TOLERANCE, warn=True)
             found.append({"beta_index": int(b), "beta_deg": r.beta_deg, "k": r.k, "mode": r.mode,
                           "phase_deg": r.phase_deg if r.mode is not None else None,
                           "fit_error": err_grid, "error_at_resonance": err_res})
-    if found and warn:
-        text = "; ".join(f"beta = {f['beta_deg']:.6g} deg, mode m = {f['mode']} resonates at k = {f['k']:.6g} "
-                         f"(fit error {f['fit_error']:.2g} over the grid, {f['error_at_resonance']:.2g} at the "
-                         f"resonance)" for f in found[:4])
-        more = f" (and {len(found) - 4} more)" if len(found) > 4 else ""
-        warnings.warn(f"the transient fit over k = [{lo:g}, {hi:g}] crosses acoustic resonances: {text}{more}. "
-                      f"Rational lags cannot follow the square-root cusp; for an accurate StateSpace model fit "
-                      f"a window that excludes it (rs.fit_near(aero, beta, k_flutter), or k_min/k_max with "
-                      f"exact_static=False), weight the fit near the frequency of interest, or check the "
-                      f"result with rs.frequency_domain_flutter", AcousticResonanceWarning, stacklevel=3)
     return tuple(found)
+
+
+def warn_crossed(fit, found, stacklevel=1):
+    """The AcousticResonanceWarning of :func:`fit_resonance_check` for the records ``found`` (none: silent);
+    ``stacklevel`` 1 points at the caller of this function, 2 at its caller's caller, ..."""
+    if not found:
+        return
+    lo, hi = fit.k_range
+    text = "; ".join(f"beta = {f['beta_deg']:.6g} deg, mode m = {f['mode']} resonates at k = {f['k']:.6g} "
+                     f"(fit error {f['fit_error']:.2g} over the grid, {f['error_at_resonance']:.2g} at the "
+                     f"resonance)" for f in found[:4])
+    more = f" (and {len(found) - 4} more)" if len(found) > 4 else ""
+    warnings.warn(f"the transient fit over k = [{lo:g}, {hi:g}] crosses acoustic resonances: {text}{more}. "
+                  f"Rational lags cannot follow the square-root cusp; for an accurate StateSpace model fit "
+                  f"a window that excludes it (rs.fit_near(aero, beta, k_flutter), or k_min/k_max with "
+                  f"exact_static=False), weight the fit near the frequency of interest, or check the "
+                  f"result with rs.frequency_domain_flutter", AcousticResonanceWarning, stacklevel=stacklevel + 1)
 
 
 def _k_range(k_range, finite=True):

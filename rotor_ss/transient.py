@@ -29,7 +29,7 @@ import numpy as np
 from . import _fitting
 from ._frozen import freeze
 from ._validate import check_axis, choice, integer, nonnegative_scalar, positive_scalar, real_array
-from ._warnings import FitRangeWarning
+from ._warnings import AcousticResonanceWarning, FitRangeWarning
 from .aero.notation import transfer_axis
 from .multiblade import fold_beta, phase_angles, wrap_beta
 
@@ -688,10 +688,13 @@ def fit_transient(aero, beta, axis=0.0, method="least-squares", *, lags=None, k_
                         + ", ".join(f"{n} (an option of method={' or '.join(repr(m) for m in owners[n])})"
                                     for n in foreign))
     options = dict(given)
-    if method == "least-squares":
-        return _fit_least_squares(aero, beta, axis, options)
-    if method == "three-point":
-        return _fit_three_point(aero, beta, axis, options)
+    if method in ("least-squares", "three-point"):
+        fitter = _fit_least_squares if method == "least-squares" else _fit_three_point
+        with warnings.catch_warnings():
+            # sampling next to a cusp is no fault of its own; whether the fit follows it is checked below
+            warnings.simplefilter("ignore", AcousticResonanceWarning)
+            fit = fitter(aero, beta, axis, options)
+        return _with_resonances(aero, fit)
     from .aero.theodorsen import IsolatedAirfoil
     if not isinstance(aero, IsolatedAirfoil):
         raise TypeError(f"method='rational' derives the coefficients of Theodorsen's isolated airfoil (2-48) "
@@ -703,6 +706,18 @@ def fit_transient(aero, beta, axis=0.0, method="least-squares", *, lags=None, k_
     numerator, denominator = options.pop("C")
     k_range = options.pop("k_range", (0.0, 1.0))
     return transient_from_rational_theodorsen(numerator, denominator, axis=axis, beta=beta, k_range=k_range)
+
+
+def _with_resonances(aero, fit):
+    """The fit with ``info["resonances"]``: the acoustic resonances of the fitted standing-wave pairs inside
+    its k range where its error exceeds 1e-3, each named in an AcousticResonanceWarning
+    (:func:`rotor_ss.fit_resonance_check`, docs/theory.md (C22)); () for a model without resonances."""
+    if getattr(aero, "acoustic_resonances", None) is None:
+        return fit
+    from .resonance import crossed_resonances, warn_crossed
+    crossed = crossed_resonances(aero, fit)
+    warn_crossed(fit, crossed, stacklevel=3)          # at the caller of fit_transient
+    return fit.replace(info={**fit.info, "resonances": crossed})
 
 
 def transient_from_rational_theodorsen(numerator=THESIS_THEODORSEN[0], denominator=THESIS_THEODORSEN[1], *,

@@ -87,16 +87,21 @@ def fit_across_cusp(subsonic45):
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         fit = rs.fit_transient(subsonic45, [40 * DEG], axis=0.5, method="least-squares", lags=3, n_k=21)
-        report = rs.fit_resonance_check(subsonic45, fit)
-    return fit, report, caught
+    return fit, fit.info["resonances"], caught
 
 
 def test_fit_across_a_cusp_is_reported(fit_across_cusp, subsonic45):
     """Rational lags cannot follow a square-root cusp: over 0..1 the fit is off by more than 0.1 (at
-    the resonance itself, against the exact coefficients) and the check names both resonances of the
-    pair (40 deg at k = 0.4062, -40 deg at 0.8999) and the error in an AcousticResonanceWarning."""
+    the resonance itself, against the exact coefficients). fit_transient itself names both resonances
+    of the pair (40 deg at k = 0.4062, -40 deg at 0.8999, (C16)) and the error in an
+    AcousticResonanceWarning and keeps them in fit.info["resonances"]; fit_resonance_check says the same."""
     fit, report, caught = fit_across_cusp
     assert [(r["beta_deg"], round(r["k"], 4), r["mode"]) for r in report] == [(40.0, 0.4062, 0), (-40.0, 0.8999, 0)]
+    assert report[0]["k"] == pytest.approx(_k_res(1.0, 45.0, 0.5, 40 * DEG), rel=1e-12)
+    assert report[1]["k"] == pytest.approx(_k_res(1.0, 45.0, 0.5, -40 * DEG), rel=1e-12)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rs.AcousticResonanceWarning)
+        assert rs.fit_resonance_check(subsonic45, fit) == report
     assert all(r["error_at_resonance"] > 0.1 and r["fit_error"] > 1e-3 for r in report)
     text = [str(w.message) for w in caught if issubclass(w.category, rs.AcousticResonanceWarning)
             and "transient fit" in str(w.message)]
@@ -105,6 +110,33 @@ def test_fit_across_a_cusp_is_reported(fit_across_cusp, subsonic45):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert rs.fit_resonance_check(rs.WhiteheadCascade(1.0, 45.0), fit) == ()
+
+
+def test_flutter_from_a_fit_across_a_cusp_says_so(subsonic45):
+    """The thesis rotor (N = 9, nu = 86.2, midchord) at M = 0.5 with the thesis's fit range 0 <= k <= 1:
+    the fit crosses the +-40 and 80 deg cusps with errors far above 1e-3, and the StateSpace flutter result
+    carries them (FlutterResult.fit_resonances, also in as_dict) and find_flutter warns, naming the
+    resonance nearest the flutter frequency. A window fit (no crossing) gives a result that is silent."""
+    rotor = rs.Rotor(9, inertia_ratio=86.2, elastic_axis=0.5)
+    beta = rs.interblade_phase_angles(9)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        fit = rs.fit_transient(subsonic45, beta, axis=0.5, lags=3, n_k=21)
+        res = rs.find_flutter(rotor, fit, (0.5, 10.0))
+    crossed = fit.info["resonances"]
+    assert {round(c["beta_deg"]) for c in crossed} == {40, -40, 80}
+    assert all(max(c["fit_error"], c["error_at_resonance"]) > 1e-3 for c in crossed)
+    assert res.fit_resonances == crossed and len(res.as_dict()["fit_resonances"]) == 3
+    text = [str(w.message) for w in caught if issubclass(w.category, rs.AcousticResonanceWarning)
+            and "find_flutter" in str(w.message)]
+    assert len(text) == 1 and "crossed acoustic resonances" in text[0] and "frequency_domain_flutter" in text[0]
+    if res.found:
+        assert f"k = {res.k:.4g}" in text[0]
+    window = rs.fit_near(subsonic45, rs.fold_beta(beta), 0.266, axis=0.5)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", rs.AcousticResonanceWarning)
+        res = rs.find_flutter(rotor, window, (3.0, 4.0))
+    assert res.found and res.fit_resonances == ()
 
 
 def test_fit_on_a_resonance_free_window_reaches_1e_3(subsonic45):

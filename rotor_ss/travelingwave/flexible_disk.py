@@ -282,7 +282,7 @@ def disk_mode_flutter(aero, modes, *, mass_ratio, elastic_axis, frequency_ratio=
     gam = scalar_or_pair("frequency_ratio", frequency_ratio, positive_scalar)[:n]
     zeta = scalar_or_pair("damping_ratio", damping_ratio, nonnegative_scalar)[:n]
     axis = check_axis(elastic_axis)
-    grid = k_grid(k)
+    grid = k_grid(k, aero=aero, beta=beta)
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
     U = np.stack([m.vector for m in ms], axis=-1)                # columns u_r
 

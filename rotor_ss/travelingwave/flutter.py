@@ -83,7 +83,7 @@ def traveling_wave_flutter(rotor, aero, beta=None, *, dofs=None, k=None, u_bar_r
     keep = blade_dofs(rotor, dofs)
     entries = aero_entries(rotor, keep)
     M, C, K = (X[None, None] for X in blade_structure(rotor, keep))
-    grid = k_grid(k)
+    grid = k_grid(k, aero=aero, beta=beta)
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
     xtol = positive_scalar("xtol", xtol)
     scan = scan_flutter(lambda b, kk: dugundji_matrix(aero, b, kk, axis)[..., entries, :][..., :, entries],
@@ -213,7 +213,7 @@ def static_unbalance_sweep(rotor, aero, static_unbalance, beta=None, *, k=None, 
                                  allowed="finite static unbalances x_alpha = S / (m b)"))
     rotors = [rotor.replace(static_unbalance=float(v)) for v in x]       # validates x_alpha^2 < r_alpha^2
     beta = _angles(rotor, beta)
-    grid = k_grid(k)
+    grid = k_grid(k, aero=aero, beta=beta)
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
     M = np.stack([blade_structure(r, [0, 1])[0] for r in rotors])[:, None]
     _, C, K = blade_structure(rotor, [0, 1])

@@ -296,7 +296,7 @@ def standing_wave_flutter(rotor, aero, beta, *, dof="torsion", k=None, u_bar_ran
     axis = axes.pop()
     if pair[0].n_blades != pair[1].n_blades:
         raise ValueError("the cos and sin modes' rotors must have the same number of blades")
-    grid = k_grid(k)
+    grid = k_grid(k, aero=aero, beta=np.r_[beta, -np.asarray(beta)])
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
     entry = (0, 0) if dof == "bending" else (1, 1)
 
