@@ -144,9 +144,9 @@ for m, marks, z in zip(pd.mach, pd.resonant_beta, pd.zeta):
 with warnings.catch_warnings(record=True) as caught:
     warnings.simplefilter("always")
     broad = rs.fit_transient(sub, [40 * DEG], axis=0.5, method="least-squares", lags=3, n_k=21)
-    crossed = rs.fit_resonance_check(sub, broad)
 print(f"fit over 0 <= k <= 1: max error {broad.max_error:.2f}; crosses "
-      + "; ".join(f"{c['beta_deg']:+.0f} deg at k = {c['k']:.4f}" for c in crossed))
+      + "; ".join(f"{c['beta_deg']:+.0f} deg at k = {c['k']:.4f}" for c in broad.info["resonances"]))
+print("fit_transient warned:", any(issubclass(w.category, rs.AcousticResonanceWarning) for w in caught))
 window = rs.fit_near(sub, [40 * DEG], 0.3, axis=0.5)
 print(f"window fit on k = [{window.k_range[0]:.3f}, {window.k_range[1]:.3f}]: max error {window.max_error:.1e}")
 kw = np.linspace(0.05, 1.0, 96)
@@ -173,9 +173,9 @@ show(fig, "lab4_fits.png")
 # imaginary axis (3-35). They must agree.
 
 # %%
-tuned = rs.Rotor(N, NU)
-fd = rs.mach_flutter(tuned, sub, 0.5, axis=0.5, k_range=(0.15, 0.6), n_k=24)
-ss = rs.mach_flutter(tuned, sub, 0.5, axis=0.5, method="state-space", k_guess=fd.k)
+tuned = rs.Rotor(N, NU, elastic_axis=0.5)         # the rotor owns its elastic axis (midchord)
+fd = rs.mach_flutter(tuned, sub, 0.5, k_range=(0.15, 0.6), n_k=24)
+ss = rs.mach_flutter(tuned, sub, 0.5, method="state-space", seed=fd)
 print(f"M = 0.5: frequency domain u_bar = {fd.u_bar:.4f} ({fd.interblade_phase_deg:.0f} deg, k = {fd.k:.4f}), "
       f"state space u_bar = {ss.u_bar:.4f} (fit error {ss.fit_error:.1e} on k = [{ss.fit.k_range[0]:.3f}, "
       f"{ss.fit.k_range[1]:.3f}])")
@@ -183,6 +183,26 @@ print(f"the flutter frequency lies {fd.resonance_side} the resonance {fd.resonan
 sys_ss = rs.cascade_ss(tuned, ss.fit, u_bar=fd.u_bar)
 print(f"the StateSpace model at the flutter point: {sys_ss.nstates} states, largest Re p = "
       f"{sys_ss.poles().real.max():+.1e}")
+
+# %% [markdown]
+# ### Bubbles next to the resonances
+#
+# Right at a resonance the damping of a wave can change sign in a band of a fraction of a per cent in k.
+# Without structural damping that is a narrow unstable *bubble*: the rotor restabilizes a little faster.
+# The frequency-domain route closes its k grid in on every resonance to find them
+# (`rs.resonance_refined_grid`); with k up to 1.5 it finds one of the 120 deg wave at u_bar = 0.821 (try
+# it: `rs.mach_flutter(tuned, sub, 0.5, k_range=(0.1, 1.5))`, and look at `.bubbles` and
+# `.persistent_u_bar`). Its aerodynamic damping is tiny:
+
+# %%
+k120 = sub.acoustic_resonances(120 * DEG, 2.0)[0]
+offsets = np.array([-1e-3, -1e-4, -1e-5, 1e-5, 1e-4])
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore", rs.AcousticResonanceWarning)
+    z120 = rs.aerodynamic_damping(sub, k120 * (1 + offsets), 120 * DEG, inertia_ratio=NU, axis=0.5)
+for d, z in zip(offsets, z120):
+    print(f"120 deg wave at k = k_res (1 {d:+.0e}): zeta_A = {z:+.2e}")
+print("a structural damping ratio of 1e-4 outweighs the most negative of these")
 
 # %% [markdown]
 # ## 6. Flutter along the operating line
@@ -194,10 +214,10 @@ print(f"the StateSpace model at the flutter point: {sys_ss.nstates} states, larg
 # starts at u_bar = 4 (M = 0.44), where the line is still stable, to keep the lab short.
 
 # %%
-three = rs.Rotor(3, NU)
-line = rs.operating_line_flutter(three, sub, 0.11, axis=0.5, u_bar_range=(4.0, 5.0), n_scan=2, xtol=1e-4,
+three = rs.Rotor(3, NU, elastic_axis=0.5)
+line = rs.operating_line_flutter(three, sub, 0.11, u_bar_range=(4.0, 5.0), n_scan=2, xtol=1e-4,
                                  k_range=(0.12, 0.4), n_k=16)
-m_const = [rs.mach_flutter(three, sub, m, axis=0.5, k_range=(0.12, 0.4), n_k=16) for m in (0.0, 0.5)]
+m_const = [rs.mach_flutter(three, sub, m, k_range=(0.12, 0.4), n_k=16) for m in (0.0, 0.5)]
 print(f"operating line omega_0 b / a = 0.11: flutter at u_bar = {line.u_bar:.4f}, M = {line.mach:.4f} "
       f"({line.interblade_phase_deg:.0f} deg); at constant M = 0: {m_const[0].u_bar:.4f}, M = 0.5: "
       f"{m_const[1].u_bar:.4f}")
@@ -214,9 +234,9 @@ show(fig, "lab4_operating_line.png")
 # %% [markdown]
 # ## Exercises
 #
-# 1. Run `rs.mach_sweep({"tuned": tuned, "alternate": rs.Rotor.alternate_mistuned(9, NU, 1.05)}, sub,
-#    [0.0, 0.3, 0.5, 0.6])` and draw it (`.plot()`). At M = 0.6 the tuned rotor shows narrow unstable
-#    "bubbles" next to resonances (`result.unstable_ranges`). How negative is zeta_A there? Add
+# 1. Run `rs.mach_sweep({"tuned": tuned, "alternate": rs.Rotor.alternate_mistuned(9, NU, 1.05,
+#    elastic_axis=0.5)}, sub, [0.0, 0.3, 0.5, 0.6])` and draw it (`.plot()`). The tuned rotor shows narrow
+#    unstable bubbles next to resonances (`result.bubbles`). How negative is zeta_A there? Add
 #    `damping_ratio=5e-4` to the rotor: what is left? What does 5 % mistuning do to them, and why?
 # 2. Fit the 40 deg pair on windows with margins 0.05, 0.1 and 0.2 from the cusp (`rs.fit_near(...,
 #    margin=...)`) and 2, 3, 4 lags. Reproduce the table (C23). Why can no number of lags cross the cusp?

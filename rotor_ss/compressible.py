@@ -37,13 +37,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from ._validate import check_rotor, choice, integer, positive_scalar, real_array
+from ._validate import axis_of, check_rotor, choice, integer, positive_scalar, real_array
 from ._warnings import AcousticResonanceWarning, FitRangeWarning
 from .aero.possio import check_mach
 from .flutter import FlutterResult, aerodynamic_damping, find_flutter, frequency_domain_flutter
 from .model import cascade_matrices
 from .multiblade import fold_beta, traveling_wave_angles
-from .resonance import AcousticResonance, fit_near, nearest_resonance, resonant_phase_angles
+from .resonance import (AcousticResonance, fit_near, nearest_resonance, resonance_refined_grid,
+                        resonance_window, resonant_phase_angles)
 
 __all__ = ["aero_at_mach", "MachFlutterResult", "unstable_ranges", "mach_flutter", "operating_line_flutter",
            "MachSweep", "mach_sweep", "PhaseDamping", "damping_against_phase"]
@@ -127,6 +128,20 @@ class MachFlutterResult(FlutterResult):
     notes: tuple = ()
 
     @property
+    def persistent_u_bar(self):
+        """Start of the unstable range that lasts to the end of the search: the speed above which the rotor
+        stays unstable (nan if none). Below it only bubbles (:attr:`bubbles`) can be unstable."""
+        spans = self.unstable_ranges
+        return spans[-1][0] if spans and np.isinf(spans[-1][1]) else float("nan")
+
+    @property
+    def bubbles(self):
+        """The finite unstable ranges (u_on, u_off): narrow instabilities that restabilize (next to
+        acoustic resonances; a structural damping ratio of a few 1e-4 removes them, docs/theory.md
+        section 7, "Through the chain")."""
+        return [r for r in self.unstable_ranges if np.isfinite(r[1])]
+
+    @property
     def unstable_ranges(self):
         """Reduced-velocity intervals (u_on, u_off) where some branch is unstable, from the neutral
         points of the frequency-domain route (u_off = inf: unstable to the end of the search). A
@@ -143,7 +158,8 @@ class MachFlutterResult(FlutterResult):
                     "resonance": None if self.resonance is None else self.resonance.as_dict(),
                     "resonance_side": self.resonance_side,
                     "fit_error": self.fit_error, "limit": self.limit, "notes": list(self.notes),
-                    "unstable_ranges": [[a, None if np.isinf(b) else b] for a, b in self.unstable_ranges]})
+                    "unstable_ranges": [[a, None if np.isinf(b) else b] for a, b in self.unstable_ranges],
+                    "persistent_u_bar": None if math.isnan(self.persistent_u_bar) else self.persistent_u_bar})
         return out
 
     def __repr__(self):
@@ -212,18 +228,18 @@ def _fit_angles(rotor):
 
 
 # ------------------------------------------------------------------ constant Mach number
-def mach_flutter(rotor, aero, mach=None, axis=0.5, method="frequency-domain", u_bar_range=(0.0, np.inf),
-                 k_range=(0.02, 2.0), n_k=120, k_guess=None, lags=3, ratio=1.3, margin=0.25, n_k_fit=21):
+def mach_flutter(rotor, aero, mach=None, method="frequency-domain", u_bar_range=(0.0, np.inf),
+                 k_range=(0.02, 2.0), n_k=120, k_guess=None, lags=3, ratio=1.3, margin=0.25, n_k_fit=21,
+                 seed=None):
     """Flutter of a rotor at a constant Mach number, from exact coefficients or from a StateSpace fit.
 
     Parameters
     ----------
     rotor : Rotor
+        Its ``elastic_axis`` is the axis the coefficients are evaluated about.
     aero : model
         The row (see :func:`aero_at_mach`); ``mach`` sets its Mach number (default: the model's own).
     mach : float, optional
-    axis : float
-        Elastic axis eta.
     method : {"frequency-domain", "state-space"}
         "frequency-domain": :func:`rotor_ss.frequency_domain_flutter` with the exact coefficients.
         "state-space": a least-squares fit on the resonance-free window around ``k_guess``
@@ -232,9 +248,15 @@ def mach_flutter(rotor, aero, mach=None, axis=0.5, method="frequency-domain", u_
         window covers; re-centred until the flutter frequency lies in the window (docs/theory.md
         (C23)). The fit's error over the window is ``result.fit_error``.
     u_bar_range, k_range, n_k
-        Frequency-domain search (as :func:`rotor_ss.frequency_domain_flutter`).
+        Frequency-domain search (as :func:`rotor_ss.frequency_domain_flutter`): its k grid is ``n_k``
+        log-spaced points over ``k_range`` closing in on every acoustic resonance of the rotor's waves
+        (:func:`rotor_ss.resonance_refined_grid`), where narrow bands of negative damping live.
     k_guess : float, optional
-        State space: the reduced frequency to fit around.
+        State space: the reduced frequency to fit around (default: that of the lowest onset of the
+        frequency-domain route that lies at least ``margin`` from every acoustic resonance; lower
+        onsets, narrow bubbles next to a cusp that no lag fit follows, are named in ``notes``).
+    seed : MachFlutterResult, optional
+        State space: the frequency-domain result of the same rotor and Mach number, if already at hand.
     lags, ratio, margin, n_k_fit
         State space: lags per coordinate, window half-width ratio, relative margin kept from each
         acoustic resonance, fitted grid points.
@@ -249,27 +271,60 @@ def mach_flutter(rotor, aero, mach=None, axis=0.5, method="frequency-domain", u_
         mach = getattr(aero, "mach", 0.0)
     model = aero_at_mach(aero, mach)
     mach = check_mach(mach)
+    if seed is not None and not (isinstance(seed, FlutterResult) and seed.method == "frequency-domain"):
+        raise TypeError(f"seed must be a frequency-domain FlutterResult of the same rotor and Mach number (from "
+                        f"mach_flutter(..., method='frequency-domain')); got {type(seed).__name__}")
     if method == "frequency-domain" or k_guess is None:
-        exact = frequency_domain_flutter(rotor, model, axis=axis, u_bar_range=u_bar_range, k_range=k_range, n_k=n_k)
+        exact = seed if seed is not None else frequency_domain_flutter(rotor, model, u_bar_range=u_bar_range,
+                                                                       k=_grid(rotor, model, k_range, n_k))
         if method == "frequency-domain":
             return _promote(exact, mach, model)
         if not exact.found:
             return _promote(exact, mach, model, notes=("the frequency-domain route finds no flutter to fit "
                                                        "around; give k_guess",))
-        k_guess = exact.k
+        # the lowest onset a lag fit can represent: one within `margin` of a resonance (a bubble next to a
+        # cusp) cannot be, and is named
+        skipped = []
+        beta = _fit_angles(rotor)
+        for p in (p for p in exact.neutral_points if p["onset"]):
+            try:
+                resonance_window(model, beta, p["k"], ratio=ratio, margin=margin)
+            except ValueError:
+                skipped.append(p)
+                continue
+            k_guess = p["k"]
+            break
+        else:
+            return _promote(exact, mach, model, notes=("every flutter onset of the frequency-domain route lies "
+                                                       f"within a relative {margin:g} of an acoustic resonance, "
+                                                       "where no lag fit is accurate",))
+        notes = tuple(f"the frequency-domain route has an onset at u_bar = {p['u_bar']:.6g} (k = {p['k']:.6g}) "
+                      f"within {margin:g} of an acoustic resonance, which no lag fit can follow; the state-space "
+                      "route looks above it" for p in skipped)
+        res = _state_space_at(rotor, model, mach, k_guess, lags, ratio, margin, n_k_fit, u_bar_range)
+        return dataclasses.replace(res, notes=notes + res.notes)
     k_guess = positive_scalar("k_guess", k_guess, allowed="finite and > 0 (reduced frequency to fit around)")
-    return _state_space_at(rotor, model, mach, axis, k_guess, lags, ratio, margin, n_k_fit, u_bar_range)
+    return _state_space_at(rotor, model, mach, k_guess, lags, ratio, margin, n_k_fit, u_bar_range)
 
 
-def _state_space_at(rotor, model, mach, axis, k_c, lags, ratio, margin, n_k_fit, u_bar_range, g_init=None):
+def _grid(rotor, model, k_range, n_k):
+    """The frequency-domain route's k grid: log-spaced over k_range, refined onto every resonance."""
+    kr = real_array("k_range", k_range, minimum=0.0, strict=True, ndim=1, allowed="(k_min, k_max), k > 0")
+    if kr.size != 2 or not kr[1] > kr[0]:
+        raise ValueError(f"k_range must be (k_min, k_max) with k_max > k_min > 0; got {k_range!r}")
+    return resonance_refined_grid(model, traveling_wave_angles(rotor.n_blades), (float(kr[0]), float(kr[1])),
+                                  integer("n_k", n_k, minimum=4))
+
+
+def _state_space_at(rotor, model, mach, k_c, lags, ratio, margin, n_k_fit, u_bar_range, g_init=None):
     """State-space flutter near k_c at one Mach number: windowed fit, find_flutter in the window's speeds."""
     beta = _fit_angles(rotor)
     g_lo, g_hi = _lowest_frequency(rotor), _highest_frequency(rotor)
     lo_u, hi_u = float(u_bar_range[0]), float(u_bar_range[1])
     res = None
     for _ in range(4):
-        fit = fit_near(model, beta, k_c, axis=axis, lags=lags, ratio=ratio, margin=margin, n_k=n_k_fit,
-                       **({} if g_init is None else {"g_init": g_init}))
+        fit = fit_near(model, beta, k_c, axis=axis_of(rotor, model), lags=lags, ratio=ratio, margin=margin,
+                       n_k=n_k_fit, **({} if g_init is None else {"g_init": g_init}))
         k_lo, k_hi = fit.k_range
         # the speeds whose frequencies (about gamma / u_bar, within the aerodynamic shift) the window holds
         u_a = max(lo_u, 0.9 * g_lo / k_hi)
@@ -290,14 +345,16 @@ def _state_space_at(rotor, model, mach, axis, k_c, lags, ratio, margin, n_k_fit,
 
 
 # ------------------------------------------------------------------ operating line
-def _line_state_exact(rotor, model, axis, u, k_range, n_k):
+def _line_state_exact(rotor, model, u, k_range, n_k):
     """Stability of the point u of the line from the neutral points of the constant-M k method (C25).
 
     Returns (unstable, onsets, all_onsets, result): the onset points (dicts) of the branches unstable
     at u, every onset point at this Mach number (to follow an onset curve from either side of the
     line), and the frequency-domain result.
     """
-    res = frequency_domain_flutter(rotor, model, axis=axis, u_bar_range=(0.0, np.inf), k_range=k_range, n_k=n_k)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)     # "unstable at the lowest speed": the flag is used
+        res = frequency_domain_flutter(rotor, model, u_bar_range=(0.0, np.inf), k=_grid(rotor, model, k_range, n_k))
     every = [p for p in res.neutral_points if p["onset"]]
     by_branch = {}
     for p in res.neutral_points:
@@ -311,10 +368,14 @@ def _line_state_exact(rotor, model, axis, u, k_range, n_k):
                 onsets.append(below[-1])
         elif not pts[0]["onset"]:                  # the branch restabilizes later: unstable from the start
             onsets.append({"u_bar": 0.0, "k": np.inf, "frequency": np.nan, "onset": True, "branch": pts[0]["branch"]})
+    if res.unstable_at_start and not any(not pts[0]["onset"] for pts in
+                                         (sorted(v, key=lambda p: p["u_bar"]) for v in by_branch.values())):
+        # a branch unstable at the lowest speed of the scan that never restabilizes in it: unstable here too
+        onsets.append({"u_bar": 0.0, "k": np.inf, "frequency": np.nan, "onset": True, "branch": -1})
     return bool(onsets), onsets, every, res
 
 
-def operating_line_flutter(rotor, aero, frequency_mach, axis=0.5, method="frequency-domain",
+def operating_line_flutter(rotor, aero, frequency_mach, method="frequency-domain",
                            u_bar_range=(0.05, 20.0), mach_max=MACH_MAX, n_scan=8, xtol=1e-6,
                            k_range=(0.02, 2.0), n_k=100, lags=3, ratio=1.3, margin=0.25, n_k_fit=21):
     """The matched-point flutter of a rotor whose Mach number follows its speed, M = u_bar * frequency_mach.
@@ -322,12 +383,11 @@ def operating_line_flutter(rotor, aero, frequency_mach, axis=0.5, method="freque
     Parameters
     ----------
     rotor : Rotor
+        Its ``elastic_axis`` is the axis the coefficients are evaluated about.
     aero : model
         The row at any Mach number (see :func:`aero_at_mach`).
     frequency_mach : float
         omega_0 b / a > 0: the Mach number per unit reduced velocity (docs/theory.md (C24)).
-    axis : float
-        Elastic axis eta.
     method : {"frequency-domain", "state-space"}
         Exact coefficients (C25) or a fit per Mach number (C26); see the module docstring.
     u_bar_range : (float, float)
@@ -340,7 +400,8 @@ def operating_line_flutter(rotor, aero, frequency_mach, axis=0.5, method="freque
     xtol : float
         Tolerance on u_bar of the crossing.
     k_range, n_k
-        Frequency-domain route: the k method's range and grid at each Mach number.
+        Frequency-domain route: the k method's range and grid at each Mach number (refined onto every
+        resonance, as :func:`mach_flutter`).
     lags, ratio, margin, n_k_fit
         State-space route: the windowed fit at each point (:func:`rotor_ss.fit_near`).
 
@@ -373,8 +434,8 @@ def operating_line_flutter(rotor, aero, frequency_mach, axis=0.5, method="freque
                          f"{u_sonic:.4g}, below u_bar_range[0] = {u_lo:g}: nothing subsonic to search")
     aero_at_mach(aero, 0.0)                        # refuse an unusable model before any work
     if method == "frequency-domain":
-        return _line_exact(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan, xtol, k_range, n_k)
-    return _line_state_space(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan, xtol, lags, ratio,
+        return _line_exact(rotor, aero, fm, u_lo, u_hi, limit, mach_max, n_scan, xtol, k_range, n_k)
+    return _line_state_space(rotor, aero, fm, u_lo, u_hi, limit, mach_max, n_scan, xtol, lags, ratio,
                              margin, n_k_fit)
 
 
@@ -385,7 +446,7 @@ def _limit_note(limit, fm, u_hi, mach_max):
     return f"no flutter on the operating line up to u_bar = {u_hi:.6g} (M = {u_hi * fm:.4g})"
 
 
-def _line_exact(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan, xtol, k_range, n_k):
+def _line_exact(rotor, aero, fm, u_lo, u_hi, limit, mach_max, n_scan, xtol, k_range, n_k):
     kr = real_array("k_range", k_range, minimum=0.0, strict=True, ndim=1, allowed="(k_min, k_max) > 0")
     if kr.size != 2 or not kr[1] > kr[0]:
         raise ValueError(f"k_range must be (k_min, k_max) with k_max > k_min > 0; got {k_range!r}")
@@ -397,7 +458,7 @@ def _line_exact(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan, xtol
 
     def state(u):
         if u not in cache:
-            cache[u] = _line_state_exact(rotor, aero_at_mach(aero, u * fm), axis, u, k_rng, n_k)
+            cache[u] = _line_state_exact(rotor, aero_at_mach(aero, u * fm), u, k_rng, n_k)
         return cache[u]
 
     grid = np.linspace(u_lo, u_hi, n_scan)
@@ -436,11 +497,11 @@ def _line_exact(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan, xtol
     u_f = min(roots)
     model = aero_at_mach(aero, u_f * fm)
     tol = max(1e-4, 10 * xtol)
-    res = frequency_domain_flutter(rotor, model, axis=axis, u_bar_range=(u_f * (1 - tol), u_f * (1 + tol)),
-                                   k_range=k_rng, n_k=n_k)
+    grid = _grid(rotor, model, k_rng, n_k)
+    res = frequency_domain_flutter(rotor, model, u_bar_range=(u_f * (1 - tol), u_f * (1 + tol)), k=grid)
     notes = ()
     if not res.found:                              # the crossing lies on a branch born in the bracket
-        res = frequency_domain_flutter(rotor, model, axis=axis, u_bar_range=(0.0, np.inf), k_range=k_rng, n_k=n_k)
+        res = frequency_domain_flutter(rotor, model, u_bar_range=(0.0, np.inf), k=grid)
         notes = (f"the line enters the unstable region at u_bar = {u_f:.6g} where an unstable region of the "
                  f"(u_bar, M) plane begins; the point reported is the constant-M onset there",)
     return _promote(res, res.u_bar * fm if res.found else u_f * fm, model, fm, line=line, notes=notes)
@@ -504,10 +565,10 @@ def _stable_result(res, u_lo, u_hi):
     return FlutterResult(kind="stable", u_bar=nan, k=nan, frequency=nan, eigenvalue=complex(nan, nan), mode=None,
                          blade_motion=None, traveling_wave_content=None, standing_wave_content=None,
                          coordinate_names=None, method=res.method, u_bar_range=(u_lo, u_hi),
-                         neutral_points=list(res.neutral_points))
+                         neutral_points=tuple(res.neutral_points), unstable_at_start=res.unstable_at_start)
 
 
-def _line_state_space(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan, xtol, lags, ratio, margin,
+def _line_state_space(rotor, aero, fm, u_lo, u_hi, limit, mach_max, n_scan, xtol, lags, ratio, margin,
                       n_k_fit):
     beta = _fit_angles(rotor)
     gamma_ref = [float(np.mean(rotor.frequency_ratio))]
@@ -522,14 +583,15 @@ def _line_state_space(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan
         k_c = gamma_ref[0] / u
         for _ in range(3):
             try:
-                fit = fit_near(model, beta, k_c, axis=axis, lags=lags, ratio=ratio, margin=margin, n_k=n_k_fit,
+                fit = fit_near(model, beta, k_c, axis=axis_of(rotor, model), lags=lags, ratio=ratio, margin=margin,
+                               n_k=n_k_fit,
                                **({} if roots[0] is None else {"g_init": roots[0]}))
             except ValueError as exc:
                 if "acoustic resonance" not in str(exc):
                     raise
                 k_c *= 1.0 + 1.2 * margin           # k_c sits on a resonance: step off it
                 continue
-            lam = np.linalg.eigvals(cascade_matrices(rotor, fit, axis=axis).state_matrix(u))
+            lam = np.linalg.eigvals(cascade_matrices(rotor, fit).state_matrix(u))
             lam = lam[lam.imag > 1e-9]
             p = lam[np.argmax(lam.real)]
             k_p = p.imag / u
@@ -568,7 +630,7 @@ def _line_state_space(rotor, aero, fm, axis, u_lo, u_hi, limit, mach_max, n_scan
     u_f = brentq(growth, a, b, xtol=xtol * max(1.0, b), rtol=1e-12)
     _, p, fit, model = fits[u_f]
     from .flutter import flutter_mode
-    res = flutter_mode(cascade_matrices(rotor, fit, axis=axis), u_f, eigenvalue=p)
+    res = flutter_mode(cascade_matrices(rotor, fit), u_f, eigenvalue=p)
     res = dataclasses.replace(res, u_bar_range=(u_lo, u_hi))
     return _promote(res, u_f * fm, model, fm, fit=fit, fit_error=fit.max_error, line=line)
 
@@ -599,8 +661,14 @@ class MachSweep:
 
     @property
     def u_bar(self):
-        """(n_rotor, n_mach) flutter speeds (nan where none)."""
+        """(n_rotor, n_mach) flutter speeds, the lowest onset (nan where none)."""
         return self._take("u_bar")
+
+    @property
+    def persistent_u_bar(self):
+        """(n_rotor, n_mach) speeds above which each rotor stays unstable
+        (:attr:`MachFlutterResult.persistent_u_bar`)."""
+        return np.array([[r.persistent_u_bar for r in row] for row in self.results], float)
 
     @property
     def k(self):
@@ -623,7 +691,7 @@ class MachSweep:
         return mach_flutter_plot(self, **kwargs)
 
 
-def mach_sweep(rotors, aero, mach, axis=0.5, method="frequency-domain", **options):
+def mach_sweep(rotors, aero, mach, method="frequency-domain", **options):
     """Flutter speed against Mach number for several rotors (each by :func:`mach_flutter`).
 
     Parameters
@@ -634,8 +702,8 @@ def mach_sweep(rotors, aero, mach, axis=0.5, method="frequency-domain", **option
         The row (see :func:`aero_at_mach`).
     mach : array_like
         Mach numbers, each 0 <= M < 1.
-    axis, method, **options
-        As :func:`mach_flutter`.
+    method, **options
+        As :func:`mach_flutter` (each rotor's ``elastic_axis`` is its axis).
 
     Returns
     -------
@@ -655,9 +723,9 @@ def mach_sweep(rotors, aero, mach, axis=0.5, method="frequency-domain", **option
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", AcousticResonanceWarning)      # a flutter solve may step next to a cusp
         for r in rotors.values():
-            results.append(tuple(mach_flutter(r, aero, float(m), axis=axis, method=method, **options) for m in machs))
+            results.append(tuple(mach_flutter(r, aero, float(m), method=method, **options) for m in machs))
     return MachSweep(mach=machs, names=tuple(rotors), results=tuple(results), method=method,
-                     parameters={"axis": axis, "aero": repr(aero), **options})
+                     parameters={"aero": repr(aero), **options})
 
 
 # ------------------------------------------------------------------ damping against phase angle

@@ -997,13 +997,13 @@ def damping_against_phase_plot(result, ax=None, title=None):
 
 
 def mach_flutter_plot(sweep, ax=None, title=None):
-    """Flutter speed u_bar against Mach number, one curve per rotor (docs/theory.md section 8).
+    """Flutter speed u_bar against Mach number, one curve per rotor (docs/theory.md section 7).
 
-    The line is the lowest flutter onset at each Mach number (the conservative flutter speed),
-    each point labelled (first rotor) with the dominant interblade phase angle of its mode (the
-    critical wave changes with Mach number near acoustic resonances). Where a narrow instability
-    restabilizes (a bubble next to a resonance) the unstable range is drawn as a bar and the onset of
-    the instability that persists as an open marker.
+    The line is the persistent flutter speed at each Mach number (above it the rotor stays unstable);
+    where the lowest onset lies below it (a narrow instability next to an acoustic resonance that
+    restabilizes, a "bubble") the unstable range is drawn as a bar and the onset as an open marker.
+    Points whose flutter is not a bubble are labelled (first rotor) with the dominant interblade
+    phase angle of the mode (the critical wave changes with Mach number).
 
     Parameters
     ----------
@@ -1017,24 +1017,23 @@ def mach_flutter_plot(sweep, ax=None, title=None):
     fig, axes = _axes(ax, figsize=(7, 4.6))
     a = axes[0, 0]
     u = sweep.u_bar
+    up = sweep.persistent_u_bar
     phase = sweep.interblade_phase_deg
     styles = ["o-", "s--", "^-."]
     for i, name in enumerate(sweep.names):
-        a.plot(sweep.mach, u[i], styles[i % 3], color=f"C{i % 10}", label=name, ms=5)
-        for m, res in zip(sweep.mach, sweep.results[i]):
-            spans = getattr(res, "unstable_ranges", [])
-            for lo_, hi_ in spans:
-                if np.isfinite(hi_):
-                    a.plot([m, m], [lo_, hi_], color=f"C{i % 10}", lw=4, alpha=0.5, solid_capstyle="butt")
-            if len(spans) > 1 and np.isinf(spans[-1][1]):
-                a.plot([m], [spans[-1][0]], styles[i % 3][0], color=f"C{i % 10}", mfc="none", ms=7)
-        for m, uu, ph in zip(sweep.mach, u[i], phase[i]):
-            if np.isfinite(uu) and i == 0:
-                a.annotate(f"{ph:.0f}", (m, uu), textcoords="offset points", xytext=(4, 4), fontsize=7)
+        color = f"C{i % 10}"
+        a.plot(sweep.mach, up[i], styles[i % 3], color=color, label=f"{name} (persistent)", ms=5)
+        for j, (m, res) in enumerate(zip(sweep.mach, sweep.results[i])):
+            for lo_, hi_ in getattr(res, "bubbles", []):
+                a.plot([m, m], [lo_, hi_], color=color, lw=4, alpha=0.5, solid_capstyle="butt")
+            if np.isfinite(u[i, j]) and not np.isclose(u[i, j], up[i, j]):
+                a.plot([m], [u[i, j]], styles[i % 3][0], color=color, mfc="none", ms=7)
+            elif i == 0 and np.isfinite(u[i, j]):
+                a.annotate(f"{phase[i, j]:.0f}", (m, u[i, j]), textcoords="offset points", xytext=(4, 4), fontsize=7)
     a.set_xlabel("Mach number M")
     a.set_ylabel("flutter speed u_bar = U / (omega_0 b)")
     a.grid(True, alpha=0.3)
-    a.set_title(title or f"flutter speed against Mach number ({sweep.method}; labels: beta of the first rotor, deg)",
-                fontsize=9)
+    a.set_title(title or f"flutter speed against Mach number ({sweep.method}); open markers: onsets of bubbles "
+                "next to acoustic resonances", fontsize=8)
     leg = a.legend(fontsize=8)
     return _control_plot(fig, axes, legend=leg)

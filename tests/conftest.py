@@ -30,7 +30,7 @@ def subsonic45():
 def thesis_rotor_mach05(subsonic45):
     """The thesis's tuned rotor (N = 9, nu = 86.2, midchord) at M = 0.5 by both routes:
     (frequency-domain result, state-space result with its windowed fit)."""
-    rotor = rs.Rotor(9, inertia_ratio=86.2)
-    exact = rs.mach_flutter(rotor, subsonic45, 0.5, axis=0.5, k_range=(0.1, 1.5), n_k=60)
-    ss = rs.mach_flutter(rotor, subsonic45, 0.5, axis=0.5, method="state-space", k_guess=exact.k)
+    rotor = rs.Rotor(9, inertia_ratio=86.2, elastic_axis=0.5)
+    exact = rs.mach_flutter(rotor, subsonic45, 0.5, k_range=(0.1, 1.5), n_k=60)
+    ss = rs.mach_flutter(rotor, subsonic45, 0.5, method="state-space", seed=exact)
     return exact, ss

@@ -26,18 +26,19 @@ def test_thesis_rotor_at_mach_05_exact_and_state_space_agree(thesis_rotor_mach05
     """Issue 11: the tuned thesis rotor (N = 9, nu = 86.2, midchord, s/c 1, stagger 45) at M = 0.5.
     The frequency-domain route (exact coefficients) and the StateSpace route (3 lags fitted on the
     window about the flutter frequency that keeps 25 % from every acoustic resonance of the fitted
-    waves) agree within 0.5 % (measured 2e-6). The fit is within 1e-3 of the exact coefficients over
-    its whole window, for all five fitted phase angles and all four types (checked here against the
-    exact coefficients; measured 3.9e-4). Compressibility moves the flutter from the 40 deg wave at
-    u_bar 2.48 (incompressible) to the 80 deg wave at 3.48, below that wave's first resonance."""
+    waves) agree on the persistent flutter point within 0.5 % (measured 2e-6). The fit is within 1e-3
+    of the exact coefficients over its whole window, for all five fitted phase angles and all four
+    types (checked here against the exact coefficients; measured 3.9e-4). Compressibility moves the
+    flutter from the 40 deg wave at u_bar 2.48 (incompressible) to the 80 deg wave at 3.48, below that
+    wave's first resonance (C16)."""
     exact, ss = thesis_rotor_mach05
     assert exact.found and ss.found and exact.method == "frequency-domain" and ss.method == "state-space"
-    assert abs(ss.u_bar / exact.u_bar - 1) < 5e-3
-    assert abs(ss.k / exact.k - 1) < 5e-3
-    assert exact.interblade_phase_deg == pytest.approx(80.0) and ss.interblade_phase_deg == pytest.approx(80.0)
-    assert exact.direction == ss.direction == "forward"
+    assert abs(ss.u_bar / exact.persistent_u_bar - 1) < 5e-3
+    assert 3.4 < exact.persistent_u_bar < 3.6
+    onset = [p for p in exact.neutral_points if p["onset"] and p["u_bar"] == exact.persistent_u_bar][0]
+    assert abs(ss.k / onset["k"] - 1) < 5e-3
+    assert ss.interblade_phase_deg == pytest.approx(80.0) and ss.direction == "forward"
     assert exact.mach == ss.mach == 0.5
-    assert 3.4 < exact.u_bar < 3.6
     # the fit, against the exact coefficients over its window
     fit = ss.fit
     lo, hi = fit.k_range
@@ -55,9 +56,29 @@ def test_thesis_rotor_at_mach_05_exact_and_state_space_agree(thesis_rotor_mach05
     # which resonance the flutter frequency is near, and on which side (DESIGN.md formula (C16))
     xi = math.radians(45.0)
     k_res = (80 * DEG / (2 * 0.5)) * (-0.5 * math.sin(xi) + math.sqrt(1 - 0.25 * math.cos(xi) ** 2))
-    assert exact.resonance.k == pytest.approx(k_res, rel=1e-12) and exact.resonance_side == "below"
-    d = exact.as_dict()
+    assert ss.resonance.k == pytest.approx(k_res, rel=1e-12) and ss.resonance_side == "below"
+    d = ss.as_dict()
     assert d["mach"] == 0.5 and d["resonance"]["beta_deg"] == pytest.approx(80.0) and d["resonance_side"] == "below"
+
+
+def test_thesis_rotor_at_mach_05_has_a_bubble_at_the_120_deg_resonance(thesis_rotor_mach05, subsonic45):
+    """Without structural damping the tuned rotor at M = 0.5 is also unstable in a bubble: u_bar in
+    [0.8207, 0.8212], the 120 deg wave within 2e-4 (in k) below its resonance (C16), where Im A_D turns
+    positive (the resonance grid of the k method finds it; a plain log grid steps over it). Its
+    aerodynamic damping is about -7e-5: a structural damping ratio of 1e-4 removes it. It is the
+    lowest onset (the conservative flutter point of the frequency-domain route); no lag fit can follow
+    the cusp it sits on, and the StateSpace route says so."""
+    exact, ss = thesis_rotor_mach05
+    (lo, hi), = exact.bubbles
+    assert exact.u_bar == lo and 0.81 < lo < hi < 0.83 and hi / lo - 1 < 1e-3
+    assert exact.interblade_phase_deg == pytest.approx(120.0)
+    k_res = subsonic45.acoustic_resonances(120 * DEG, 2.0)[0]
+    assert abs(exact.k / k_res - 1) < 2e-4
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rs.AcousticResonanceWarning)
+        zeta = rs.aerodynamic_damping(subsonic45, exact.k * (1 - 5e-5), 120 * DEG, inertia_ratio=NU, axis=0.5)
+    assert -1e-4 < zeta < 0
+    assert any("0.820744" in n and "no lag fit" in n for n in ss.notes)
 
 
 # ------------------------------------------------------------------ operating line, against a closed form
@@ -115,10 +136,10 @@ def test_operating_line_both_routes_match_the_closed_form(scaled_row, n_blades, 
     curve) and the StateSpace route (a fit per Mach number, growth rate of the poles) equal the closed
     form of ScaledRow to 1e-8 and 1e-5 (measured 1e-14 and 1.3e-6); N = 9 has several waves crossing the
     line (40 and 80 deg within 2 %): the lowest is reported. M = u_bar fm at the point."""
-    rotor = rs.Rotor(n_blades, inertia_ratio=NU)
+    rotor = rs.Rotor(n_blades, inertia_ratio=NU, elastic_axis=0.5)
     u_star, r_star = _oracle(scaled_row, n_blades, fm)
     for method in ("frequency-domain", "state-space"):
-        res = rs.operating_line_flutter(rotor, scaled_row, fm, axis=0.5, method=method, u_bar_range=(1.0, 6.0),
+        res = rs.operating_line_flutter(rotor, scaled_row, fm, method=method, u_bar_range=(1.0, 6.0),
                                         n_scan=4, xtol=1e-9, k_range=(0.1, 1.5), n_k=40)
         assert res.kind == "flutter" and res.method == method
         # exact: the k method's root; state space: the fit's error (about 1e-5 of the coefficients) moves it
@@ -133,8 +154,8 @@ def test_operating_line_stops_and_says_why(scaled_row):
     "stable" with limit "mach" and a note that supersonic rows are not covered (fm = 0.5 reaches
     M = 0.95 at u_bar = 1.9, below the flutter speed 3.7 of the N = 3 rotor); unstable at its first point:
     "unstable"."""
-    rotor = rs.Rotor(3, inertia_ratio=NU)
-    opts = dict(axis=0.5, n_scan=3, k_range=(0.1, 1.5), n_k=40)
+    rotor = rs.Rotor(3, inertia_ratio=NU, elastic_axis=0.5)
+    opts = dict(n_scan=3, k_range=(0.1, 1.5), n_k=40)
     res = rs.operating_line_flutter(rotor, scaled_row, 0.1, u_bar_range=(1.0, 3.0), **opts)
     assert res.kind == "stable" and res.limit == "u_bar" and not res.found
     res = rs.operating_line_flutter(rotor, scaled_row, 0.5, u_bar_range=(0.5, 10.0), **opts)
@@ -148,8 +169,9 @@ def test_mach_sweep_and_its_figure(scaled_row):
     """mach_sweep: the constant-Mach flutter speed of the tuned and alternately mistuned N = 3 rotors at
     M = 0 and 0.6; the tuned one equals the closed form nu / (nu k^2 + 2 Re A_D / sqrt(1 - M^2)), and
     mistuning raises it (thesis Section 3.3). The figure is a ControlPlot."""
-    rotors = {"tuned": rs.Rotor(3, NU), "alternate 5 %": rs.Rotor.alternate_mistuned(3, NU, 1.05)}
-    sweep = rs.mach_sweep(rotors, scaled_row, [0.0, 0.6], axis=0.5, k_range=(0.1, 1.5), n_k=40)
+    rotors = {"tuned": rs.Rotor(3, NU, elastic_axis=0.5),
+              "alternate 5 %": rs.Rotor.alternate_mistuned(3, NU, 1.05, elastic_axis=0.5)}
+    sweep = rs.mach_sweep(rotors, scaled_row, [0.0, 0.6], k_range=(0.1, 1.5), n_k=40)
     assert sweep.u_bar.shape == (2, 2) and sweep.names == ("tuned", "alternate 5 %")
     b = 2 * np.pi / 3                                 # the N = 3 rotor flutters in its forward wave
     im = lambda k: scaled_row.table.coefficients(k, b, axis=0.5)[1, 1].imag   # noqa: E731
@@ -190,7 +212,7 @@ def test_damping_against_phase_marks_the_resonances_and_plunge_is_damped(subsoni
 
 # ------------------------------------------------------------------ bad input
 def test_bad_input_names_the_parameter(subsonic45):
-    rotor = rs.Rotor(3, NU)
+    rotor = rs.Rotor(3, NU, elastic_axis=0.5)
     for bad in (0.0, -1.0, float("nan")):
         with pytest.raises(ValueError, match="frequency_mach"):
             rs.operating_line_flutter(rotor, subsonic45, bad)

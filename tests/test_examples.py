@@ -56,6 +56,7 @@ EXPECTED = {
         "40 deg wave: mode m = 0 resonates at k = 0.4062",          # (C16), DESIGN.md
         "cut-on modes at k = 0.40: [], at k = 0.41: [0]",          # the mode radiates above its resonance
         "crosses +40 deg at k = 0.4062; -40 deg at k = 0.8999",     # both waves of the standing-wave pair
+        "fit_transient warned: True",                               # AcousticResonanceWarning (issue 11)
         "frequency domain u_bar = 3.4792 (80 deg, k = 0.2660), state space u_bar = 3.4792",   # two routes
     ],
 }
