@@ -2,6 +2,7 @@
 subcommands, --help in the documents' terms, and errors (one line, exit status 2, nothing half-written)."""
 
 import json
+import math
 import pathlib
 import subprocess
 import sys
@@ -288,3 +289,117 @@ def test_progress_bar_is_optional(monkeypatch):
     assert list(progress(items, desc="sweep", enable=True)) == items and calls[0]["desc"] == "sweep"
     monkeypatch.setenv("ROTOR_SS_PROGRESS", "0")
     assert progress(items) is items
+
+
+# ------------------------------------------------------------------------------------ compressible (issue 11)
+AERO_SUBCOMMANDS = ("demo", "coefficients", "fit", "flutter", "forced", "impulse")
+
+
+def _k_res(beta_deg, mach=0.5, gap_chord=1.0, stagger_deg=45.0):
+    """DESIGN.md / docs/theory.md (C16): the resonance of the wave beta, typed here independently of the code."""
+    xi, beta = math.radians(stagger_deg), math.radians(beta_deg)
+    r = math.sqrt(1 - mach ** 2 * math.cos(xi) ** 2)
+    return max(beta / (2 * mach * gap_chord) * (-mach * math.sin(xi) + s * r) for s in (1, -1))
+
+
+@pytest.mark.parametrize("sub", AERO_SUBCOMMANDS)
+def test_mach_option_on_every_subcommand_that_takes_aerodynamics(capsys, sub):
+    """--mach on every subcommand with aerodynamics (and only there), validated before any work:
+    0 <= M < 1, one line naming --mach and what is allowed, status 2."""
+    with pytest.raises(SystemExit):
+        cli.main([sub, "--help"])
+    assert "--mach" in capsys.readouterr().out
+    extra = ["--no-figures"] if sub == "demo" else []
+    for bad, fragment in (("1.2", "must be < 1: only subsonic flow is covered"), ("-0.1", "must be >= 0"),
+                          ("nan", "must be finite")):
+        status, out, err = run(capsys, sub, "--mach", bad, *extra)
+        lines = err.strip().splitlines()
+        assert status == 2 and out == "" and len(lines) == 1, err
+        assert lines[0].startswith(f"rotor-ss {sub}: error: --mach (key 'aero.mach')") and fragment in lines[0]
+
+
+def test_mach_option_is_not_offered_without_aerodynamics(capsys):
+    for sub in ("reproduce", "config"):
+        with pytest.raises(SystemExit):
+            cli.main([sub, "--help"])
+        assert "--mach" not in capsys.readouterr().out
+
+
+def test_flutter_mach_json_carries_mach_and_the_side_of_the_nearest_resonance(capsys):
+    """`rotor-ss flutter --mach 0.5 --json` (issue 11): the thesis rotor at M = 0.5 flutters in the 80 deg
+    forward wave at u_bar 3.479 (the frequency-domain route with the exact coefficients), below that wave's
+    resonance k = 0.8124 of (C16); the StateSpace route (windowed fit, error <= 1e-3) agrees within 0.5 %."""
+    d = run_json(capsys, "flutter", "--mach", "0.5", "--u-min", "2", "--u-max", "5")
+    assert d["mach"] == 0.5 and d["kind"] == "flutter" and d["method"] == "frequency-domain"
+    assert d["interblade_phase_deg"] == pytest.approx(80.0) and d["direction"] == "forward"
+    assert d["resonance"]["beta_deg"] == pytest.approx(80.0) and d["resonance"]["mode"] == 0
+    assert d["resonance"]["k"] == pytest.approx(_k_res(80.0), rel=1e-10)
+    assert d["resonance_side"] == "below" and d["k"] < d["resonance"]["k"]
+    assert 3.4 < d["u_bar"] < 3.6
+    assert d["state_space_fit"]["max_error"] <= 1e-3
+    assert abs(d["state_space"]["u_bar"] / d["u_bar"] - 1) < 5e-3 and abs(d["state_space_vs_persistent"]) < 5e-3
+    assert d["config"]["aero"]["mach"] == 0.5
+
+
+def test_coefficients_mach_is_prandtl_glauert_at_k_0(capsys):
+    """--mach selects the subsonic cascade: at k = 0 its loads are Whitehead's for the stretched row
+    s' sin xi' = s sin xi, s' cos xi' = sqrt(1 - M^2) s cos xi, divided by sqrt(1 - M^2) (issue 11)."""
+    import rotor_ss as rs
+    d = run_json(capsys, "coefficients", "--mach", "0.5", "--k", "0", "--blades", "3")
+    assert d["model"] == "subsonic" and d["mach"] == 0.5
+    b = math.sqrt(1 - 0.25)
+    xi = math.radians(45.0)
+    s_sin, s_cos = math.sin(xi), b * math.cos(xi)
+    stretched = rs.WhiteheadCascade(math.hypot(s_sin, s_cos), math.degrees(math.atan2(s_sin, s_cos)))
+    A = np.asarray(d["A_plus"])[0, 1, ..., 0] + 1j * np.asarray(d["A_plus"])[0, 1, ..., 1]
+    np.testing.assert_allclose(A, stretched.coefficients(0.0, 2 * np.pi / 3, axis=0.0) / b, atol=1e-6)
+
+
+def test_fit_mach_names_the_resonances_it_crosses_on_stderr(capsys):
+    """The default fit 0 <= k <= 1 at M = 0.5 crosses the cusps of +-40 and 80 deg (C16): the JSON lists them
+    and the AcousticResonanceWarning reaches stderr."""
+    status, out, err = run(capsys, "fit", "--mach", "0.5", "--json")
+    assert status == 0
+    d = json.loads(out, parse_constant=_no_nan)
+    crossed = {round(r["beta_deg"]): r["k"] for r in d["resonances"]}
+    assert set(crossed) == {40, -40, 80}
+    for beta, k in crossed.items():
+        assert k == pytest.approx(_k_res(beta), rel=1e-10)
+    assert all(r["fit_error"] > 1e-3 for r in d["resonances"])
+    assert "warning: the transient fit over k = [0, 1] crosses acoustic resonances" in err
+    assert "beta = 40 deg, mode m = 0 resonates at k = 0.406216" in err
+
+
+def test_forced_and_impulse_mach_fit_the_window_about_their_frequency(capsys):
+    """forced / impulse at M = 0.5 fit on the resonance-free window about k = omega / u_bar (docs/theory.md
+    (C23)): the window holds k and keeps 25 % from every resonance of the rotor's waves; the half-power
+    damping (4-15) matches the eigenvalue damping of the forced mode. Where k sits on a cusp the error
+    names the resonance and the nearest --u-bar that keeps clear. The impulse ring-down decays below the
+    flutter speed of M = 0.5 (u_bar 3.479) and grows above it."""
+    d = run_json(capsys, "forced", "--mach", "0.5", "--u-bar", "4", "--points", "101")
+    lo, hi = d["fit"]["k_range"]
+    assert d["mach"] == 0.5 and lo <= 0.25 <= hi and d["fit"]["max_error"] <= 1e-3
+    assert hi <= 0.75 * _k_res(40.0) + 1e-12
+    assert abs(d["half_power_damping"] / d["eigenvalue_damping"] - 1) < 0.15
+    # the ring-down decays below the flutter speed 3.479 of M = 0.5 and grows above it
+    d = run_json(capsys, "impulse", "--mach", "0.5", "--u-bar", "4", "--points", "200", "--tau-max", "100")
+    assert d["mach"] == 0.5 and d["fit"]["k_range"] == [lo, hi] and d["decay_rate"] < 0
+    d = run_json(capsys, "impulse", "--mach", "0.5", "--u-bar", "3.3", "--points", "200", "--tau-max", "100")
+    assert d["fit"]["k_range"][0] <= 1 / 3.3 <= d["fit"]["k_range"][1] and d["decay_rate"] > 0
+    status, out, err = run(capsys, "forced", "--mach", "0.5", "--u-bar", "2.4")
+    assert status == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert "acoustic resonance beta = 40 deg" in err and "nearest --u-bar" in err
+
+
+def test_demo_mach_tuned_and_mistuned_by_both_routes(capsys):
+    """demo --mach: the three rotors at M = 0.5 (here N = 3, whose waves 0, +-120 deg flutter in the forward
+    120 deg one); the frequency-domain and StateSpace routes agree within 0.5 % and mistuning raises the flutter
+    speed (thesis Section 3.3)."""
+    d = run_json(capsys, "demo", "--mach", "0.5", "--blades", "3", "--no-figures", "--u-min", "2", "--u-max", "8")
+    rows = {r["case"]: r for r in d["flutter"]}
+    assert d["mach"] == 0.5 and set(rows) == {"tuned", "one blade", "alternate"}
+    for r in rows.values():
+        assert r["kind"] == "flutter" and r["mach"] == 0.5 and r["resonance_side"] in ("below", "above")
+        assert abs(r["state_space_u_bar"] / r["persistent_u_bar"] - 1) < 5e-3
+    assert rows["tuned"]["interblade_phase_deg"] == pytest.approx(120.0)
+    assert rows["one blade"]["u_bar"] > rows["tuned"]["u_bar"]

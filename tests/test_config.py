@@ -101,7 +101,13 @@ BAD = [
     ("[rotor]\nfrequency_ratio = [1, 1]\n", 2, "key 'rotor.frequency_ratio' must be one number or a list of "
                                               "rotor.blades = 9 numbers"),
     ("[aero]\nstagger_deg = 90\n", 2, "key 'aero.stagger_deg' must be < 90"),
-    ('[aero]\nmodel = "cfd"\n', 2, "key 'aero.model' must be one of 'whitehead', 'theodorsen', 'table'; got 'cfd'"),
+    ('[aero]\nmodel = "cfd"\n', 2, "key 'aero.model' must be one of 'whitehead', 'subsonic', 'theodorsen', 'table'; "
+                                  "got 'cfd'"),
+    # the Mach number (issue 11): subsonic only, a number, not for a table
+    ("[aero]\nmach = 1.0\n", 2, "key 'aero.mach' must be < 1: only subsonic flow is covered (supersonic rows"),
+    ("[aero]\nmach = -0.2\n", 2, "key 'aero.mach' must be >= 0; got -0.2"),
+    ("[aero]\nmach = true\n", 2, "key 'aero.mach' must be a number; got true"),
+    ('[aero]\nmodel = "table"\nmach = 0.3\n', 3, "key 'aero.mach' does not apply to aero.model = 'table'"),
     ("[fit]\nlags = 7\n", 2, "key 'fit.lags' must be <= 6"),
     ("[flutter]\nu_bar_min = 3\nu_bar_max = 2\n", 3, "key 'flutter.u_bar_max' must exceed flutter.u_bar_min"),
     ("[mistuning]\nblade = 9\n", 2, "key 'mistuning.blade' must be a blade 0..8"),
@@ -187,3 +193,21 @@ def test_tabulated_coefficients_from_a_file(tmp_path, capsys):
         assert cli.main(["flutter", "--config", str(path)]) == 2
         err = capsys.readouterr().err.strip()
         assert f"{path}:{line}: " in err and message in err and "\n" not in err
+
+
+def test_mach_selects_the_compressible_models():
+    """aero.mach (issue 11): > 0 makes the cascade the subsonic one and the isolated airfoil Possio's;
+    model 'subsonic' is the compressible cascade at any M (0 included); the default stays incompressible."""
+    case = parse_case("")
+    assert case.mach == 0.0 and not case.compressible and type(case.aero()) is rs.WhiteheadCascade
+    case = parse_case("[aero]\nmach = 0.5\ngap_chord = 0.8\nstagger_deg = 30\n")
+    aero = case.aero()
+    assert case.compressible and isinstance(aero, rs.SubsonicCascade) and aero.mach == 0.5
+    assert "M = 0.5" in case.describe_aero()
+    A = aero.coefficients(0.3, 1.0, axis=0.5)
+    np.testing.assert_allclose(A, rs.SubsonicCascade(0.8, 30.0, 0.5).coefficients(0.3, 1.0, axis=0.5), rtol=1e-12)
+    case = parse_case('[aero]\nmodel = "subsonic"\n')
+    assert case.compressible and isinstance(case.aero(), rs.SubsonicCascade) and case.aero().mach == 0.0
+    case = parse_case('[aero]\nmodel = "theodorsen"\nmach = 0.3\n')
+    assert isinstance(case.aero(), rs.IsolatedAirfoil) and case.aero().mach == 0.3
+    assert "Possio" in case.describe_aero()

@@ -101,6 +101,7 @@ _CASE_OPTIONS = {  # argparse dest -> (dotted config key, option text)
     "through": ("mistuning.through", "--through"),
     "seed": ("mistuning.seed", "--seed"),
     "aero": ("aero.model", "--aero"),
+    "mach": ("aero.mach", "--mach"),
     "gap_chord": ("aero.gap_chord", "--gap-chord"),
     "stagger": ("aero.stagger_deg", "--stagger"),
     "axis": ("aero.axis", "--axis"),
@@ -165,10 +166,15 @@ def _add_case_options(p, structure=True, pattern=True, fit=True, flutter_range=T
                             "the springs")
         if pattern:
             g.add_argument("--seed", type=int, help="seed of the random mistuning pattern")
-    g.add_argument("--aero", choices=("whitehead", "theodorsen"),
-                   help="aerodynamics: Whitehead's incompressible cascade (default) or Theodorsen's isolated "
-                        "airfoil (2-48); your own tabulated (CFD, test) coefficients through a --config file "
-                        "([aero] model = 'table', file = 'coefficients.npz')")
+    g.add_argument("--aero", choices=("whitehead", "subsonic", "theodorsen"),
+                   help="aerodynamics: Whitehead's incompressible cascade (default), the subsonic compressible "
+                        "cascade (at --mach) or Theodorsen's isolated airfoil (2-48; Possio's at --mach > 0); "
+                        "your own tabulated (CFD, test) coefficients through a --config file ([aero] model = "
+                        "'table', file = 'coefficients.npz')")
+    g.add_argument("--mach", type=float, metavar="M",
+                   help="free-stream (relative) Mach number M = U / a, 0 <= M < 1 (default 0, incompressible): "
+                        "> 0 makes the cascade the subsonic compressible one and the isolated airfoil Possio's "
+                        "(docs/theory.md section 7); supersonic rows are not covered")
     g.add_argument("--gap-chord", type=float, metavar="S_C", help="gap-to-chord ratio s/c (default 1)")
     g.add_argument("--stagger", type=float, metavar="DEG", help="stagger angle xi in degrees (default 45)")
     g.add_argument("--axis", type=float, metavar="ETA",
@@ -217,6 +223,8 @@ def _demo(args):
     if not args.no_figures:
         check_writable(args.out)                      # before the work, not after it
     case = _case(args)
+    if case.compressible and case["aero.model"] != "table":
+        return _demo_compressible(args, case, t0)
     level = case["mistuning.level"]
     fit = case.fit()
     cases = {"tuned": case.replace({"mistuning.pattern": "none"}),
@@ -230,7 +238,8 @@ def _demo(args):
         raise CommandError(f"no flutter of the {', '.join(bad)} rotor in u_bar = {rng[0]:g}..{rng[1]:g}; "
                            "widen --u-min/--u-max")
     # the thesis's Section 3.3 case (torsion blades), for which its Table 11 coefficients hold
-    thesis_case = (case["rotor.blades"] == 9 and case["aero.model"] == "whitehead" and case["aero.stagger_deg"] == 45
+    thesis_case = (case["rotor.blades"] == 9 and case["aero.model"] == "whitehead" and case.mach == 0
+                   and case["aero.stagger_deg"] == 45
                    and case["aero.gap_chord"] == 1.0 and case["aero.axis"] == 0.5 and np.all(
                        case["rotor.inertia_ratio"] == 86.2) and abs(level - 0.05) < 1e-12
                    and case["mistuning.through"] == "inertia" and np.all(case["rotor.damping_ratio"] == 0)
@@ -340,6 +349,80 @@ def _demo(args):
     return 0
 
 
+def _demo_compressible(args, case, t0):
+    """rotor-ss demo --mach M: the three rotors at Mach number M by both routes (docs/theory.md section 7)."""
+    import rotor_ss as rs
+    from .. import plot
+    mach, aero, rng = case.mach, case.aero(), case.u_bar_range
+    level = case["mistuning.level"]
+    names = {"tuned": "none", "one blade": "one", "alternate": "alternate"}
+    rotors = {name: case.replace({"mistuning.pattern": p}).rotor() for name, p in names.items()}
+    exact = {name: rs.mach_flutter(r, aero, mach, u_bar_range=rng, k_range=(0.02, 3.0), n_k=100)
+             for name, r in rotors.items()}
+    ss = {name: rs.mach_flutter(r, aero, mach, method="state-space", seed=exact[name], u_bar_range=rng)
+          for name, r in rotors.items()}
+    rows = []
+    for name in rotors:
+        e, s = exact[name], ss[name]
+        rows.append({"case": name, "kind": e.kind, "u_bar": e.u_bar, "k": e.k, "frequency": e.frequency,
+                     "nodal_diameter": e.nodal_diameter, "direction": e.direction,
+                     "interblade_phase_deg": e.interblade_phase_deg, "mach": mach,
+                     "persistent_u_bar": None if math.isnan(e.persistent_u_bar) else e.persistent_u_bar,
+                     "resonance": None if e.resonance is None else e.resonance.as_dict(),
+                     "resonance_side": e.resonance_side,
+                     "state_space_u_bar": s.u_bar if s.found else None,
+                     "state_space_interblade_phase_deg": s.interblade_phase_deg if s.found else None,
+                     "state_space_fit_error": s.fit_error})
+    figures = {}
+    if not args.no_figures:
+        _use_agg()
+        k_ref = ss["tuned"].k if ss["tuned"].found else 0.3
+        with AtomicDirectory(pathlib.Path(args.out)) as out:
+            pd = rs.damping_against_phase(aero, sorted({0.0, mach}), k_ref, inertia_ratio=float(
+                np.mean(rotors["tuned"].inertia_ratio)), axis=rotors["tuned"].elastic_axis)
+            plot.save(pd.plot(), out.path("damping_against_phase.png"))
+            figures["damping_against_phase.png"] = (f"aerodynamic damping against interblade phase angle at "
+                                                    f"k = {k_ref:.3g}, M = 0 and {mach:g}, resonances marked")
+            found = {n: s for n, s in ss.items() if s.found}
+            if found:
+                plot.save(plot.flutter_mode_plot(found, title=f"Flutter modes at M = {mach:g} (state space)"),
+                          out.path("flutter_modes.png"))
+                figures["flutter_modes.png"] = "flutter modes (thesis Figure 13) at the Mach number"
+    seconds = time.perf_counter() - t0
+    if args.json:
+        _emit_json({"case": case.describe(), "mach": mach, "flutter": rows,
+                    "figures": {str(pathlib.Path(args.out) / n): c for n, c in figures.items()}, "seconds": seconds})
+        return 0
+    print(f"rotor-ss demo at M = {mach:g}: flutter of the thesis's rotor, tuned and mistuned (thesis Chapter 3, "
+          f"docs/theory.md section 7)")
+    print(f"  rotor: {case.describe().rsplit(', ', 1)[0]}")
+    print(f"  mistuning {100 * level:g} %: one blade = blade {case['mistuning.blade']} high, alternate = even "
+          f"blades high")
+    print(f"  frequency domain (exact coefficients; lowest onset, and where the rotor stays unstable) and state space "
+          f"(3-lag fit on a resonance-free window)\n")
+    head = (f"{'rotor':<11} {'u_bar':>8} {'k':>8} {'beta':>5} {'resonance':>16}  {'persistent':>10} "
+            f"{'state space':>11} {'beta':>5}")
+    print(head)
+    print("-" * len(head))
+    for row in rows:
+        if row["kind"] != "flutter":
+            print(f"{row['case']:<11} {row['kind']}")
+            continue
+        res = "-" if row["resonance"] is None else f"{row['resonance_side']} {row['resonance']['k']:.4f}"
+        pers = "-" if row["persistent_u_bar"] is None else f"{row['persistent_u_bar']:.4f}"
+        ssu = "-" if row["state_space_u_bar"] is None else f"{row['state_space_u_bar']:.4f}"
+        ssb = row["state_space_interblade_phase_deg"]
+        ssb = "-" if ssb is None else f"{ssb:+.0f}"
+        print(f"{row['case']:<11} {row['u_bar']:8.4f} {row['k']:8.4f} {row['interblade_phase_deg']:+5.0f} "
+              f"{res:>16}  {pers:>10} {ssu:>11} {ssb:>5}")
+    print("\n  u_bar: the lowest flutter onset; a narrow bubble next to an acoustic resonance restabilizes, the rotor "
+          "stays unstable above 'persistent'.")
+    if figures:
+        print(f"\n  figures in {args.out}/: " + ", ".join(figures))
+    print(f"  ({seconds:.1f} s)")
+    return 0
+
+
 # ------------------------------------------------------------------------------ coefficients
 def _coefficients(args):
     from ..multiblade import interblade_phase_angles
@@ -353,7 +436,8 @@ def _coefficients(args):
     A_plus = aero.coefficients(k[:, None], beta[None, :], axis=axis)
     A_minus = aero.coefficients(k[:, None], -beta[None, :], axis=axis)
     if args.json:
-        _emit_json({"model": case["aero.model"], "gap_chord": case["aero.gap_chord"],
+        model = "subsonic" if case.compressible and case["aero.model"] == "whitehead" else case["aero.model"]
+        _emit_json({"model": model, "mach": case.mach, "gap_chord": case["aero.gap_chord"],
                     "stagger_deg": case["aero.stagger_deg"], "axis": axis, "k": k.tolist(),
                     "beta_deg": np.rad2deg(beta).tolist(), "A_plus": A_plus,
                     "A_minus": A_minus})
@@ -389,7 +473,8 @@ def _fit(args):
                                f"{args.types!r}")
     if args.json:
         out = {"fit": _fit_info(fit), "beta_deg": np.rad2deg(fit.beta).tolist(), "types": chosen,
-               "rms_error": fit.rms_error}
+               "rms_error": fit.rms_error, "mach": case.mach,
+               "resonances": [dict(r) for r in fit.info.get("resonances", ())]}
         for name in names:
             arr = getattr(fit, name)
             out[name] = arr.tolist()
@@ -398,6 +483,9 @@ def _fit(args):
     print(f"Transient standing-wave coefficients (thesis (2-15)-(2-24)) at the interblade phase angles "
           f"beta_r = 2 pi r / N of N = {case['rotor.blades']} blades")
     print(f"  {case.describe_aero()}, axis eta = {fit.axis:g}; {_fit_text(fit)}")
+    for r in fit.info.get("resonances", ()):
+        print(f"  crosses the acoustic resonance of beta = {r['beta_deg']:+.0f} deg (mode {r['mode']}) at "
+              f"k = {r['k']:.5f}: fit error {max(r['fit_error'], r['error_at_resonance']):.2g} (docs/theory.md (C22))")
     print("  A-bar(k) = B2 (ik)^2 + B1 ik + B0 + sum_l G_l ik / (ik + g_l);  "
           "A-double-bar(k) = -i [the same with the tilde terms]")
     for t in chosen:
@@ -424,6 +512,8 @@ def _fit(args):
 def _flutter(args):
     import rotor_ss as rs
     case = _case(args)
+    if case.compressible and case["aero.model"] != "table":
+        return _flutter_compressible(args, case)
     rotor = case.rotor()
     fit = case.fit()
     res = rs.find_flutter(rotor, fit, case.u_bar_range)
@@ -470,7 +560,101 @@ def _flutter(args):
     return 0
 
 
+def _resonance_text(res):
+    if res.resonance is None:
+        return "no acoustic resonance of the flutter wave nearby"
+    return (f"{res.resonance_side} the acoustic resonance {res.resonance.describe()} "
+            f"(relative distance {abs(res.k / res.resonance.k - 1):.3g})")
+
+
+def _flutter_compressible(args, case):
+    """rotor-ss flutter at aero.mach > 0: the frequency-domain route (exact coefficients on a k grid closing in
+    on every acoustic resonance) gives the flutter point, the StateSpace route (a fit on the resonance-free
+    window about the persistent flutter frequency, docs/theory.md (C23)) checks it and gives the model."""
+    import rotor_ss as rs
+    rotor, aero, mach = case.rotor(), case.aero(), case.mach
+    rng = case.u_bar_range
+    exact = rs.mach_flutter(rotor, aero, mach, u_bar_range=rng, k_range=(0.02, 3.0), n_k=100)
+    ss = rs.mach_flutter(rotor, aero, mach, method="state-space", seed=exact, u_bar_range=rng)
+    persistent = exact.persistent_u_bar
+    agreement = (None if not (ss.found and np.isfinite(persistent)) else float(ss.u_bar / persistent - 1.0))
+    if args.figure:
+        from .. import plot
+        fit = ss.fit
+        lo, hi = fit.k_range
+        u = np.linspace(0.9 / hi, 1.1 / lo if lo > 0 else 1.5 * ss.u_bar, 201)
+        locus = rs.stability_locus(rotor, fit, u)
+        title = (f"{case.describe()}: state space on k = {lo:.3g}..{hi:.3g}, " +
+                 (f"flutter at u_bar = {ss.u_bar:.4f}" if ss.found else ss.kind))
+        _write_figure(args.figure, lambda: plot.stability_locus_plot(locus, title=title))
+    if args.json:
+        out = exact.as_dict()
+        out.update({"case": case.describe(), "config": case.as_dict(), "state_space": ss.as_dict(),
+                    "state_space_fit": None if ss.fit is None else _fit_info(ss.fit),
+                    "state_space_vs_persistent": agreement})
+        out["state_space"].pop("blade_amplitude", None)
+        out["state_space"].pop("blade_phase_deg", None)
+        if args.figure:
+            out["figure"] = str(args.figure)
+        _emit_json(out)
+        return 0
+    print(f"Flutter of the blade row in compressible flow (thesis Chapter 3; docs/theory.md section 7): "
+          f"{case.describe()}")
+    print(f"  search: u_bar = U / (omega_0 b) in {rng[0]:g}..{rng[1]:g} at M = {mach:g}")
+    if not exact.found:
+        print(f"  frequency domain (exact coefficients): {exact.kind}")
+    else:
+        print(f"  frequency domain (exact coefficients): flutter at u_bar = {exact.u_bar:.5f}, k = {exact.k:.5f}, "
+              f"gamma = {exact.frequency:.5f}; mode: {_mode_text(exact)}")
+        print(f"    the flutter frequency lies {_resonance_text(exact)}")
+        for lo_, hi_ in exact.bubbles:
+            print(f"    unstable only in u_bar = {lo_:.5f}..{hi_:.5f} (a bubble next to an acoustic resonance; "
+                  "a little structural damping removes it)")
+        if np.isfinite(persistent) and persistent != exact.u_bar:
+            print(f"    stays unstable above u_bar = {persistent:.5f}")
+    if ss.found:
+        lo, hi = ss.fit.k_range
+        print(f"  state space (3-lag fit on k = {lo:.4g}..{hi:.4g}, error {ss.fit_error:.1e}): flutter at u_bar = "
+              f"{ss.u_bar:.5f}, k = {ss.k:.5f}; mode: {_mode_text(ss)}"
+              + ("" if agreement is None else f" ({100 * agreement:+.2g} % from the frequency domain)"))
+    else:
+        print(f"  state space: {ss.kind}")
+    for note in ss.notes:
+        print(f"  note: {note}")
+    if args.figure:
+        print(f"  stability locus written to {args.figure}")
+    return 0
+
+
 # ------------------------------------------------------------------------------ forced
+def _windowed_fit(case, u, omega, what):
+    """The case's fit for a response at u_bar = u and frequency omega / omega_0 = omega: the fit of [fit] in
+    incompressible flow; in compressible flow the fit on the resonance-free window about k = omega / u
+    (docs/theory.md (C23)). Where k lies too close to an acoustic resonance for any lag fit the error says
+    so and names the nearest --u-bar that works."""
+    if not case.compressible or case["aero.model"] == "table" or u <= 0:
+        return case.fit()
+    from ..multiblade import fold_beta, interblade_phase_angles
+    from ..resonance import resonance_window
+    k = omega / u
+    try:
+        return case.fit(k=k)
+    except ValueError as exc:
+        if "acoustic resonance" not in str(exc):
+            raise
+        aero, beta = case.aero(), fold_beta(interblade_phase_angles(case["rotor.blades"]))
+        hint = ""
+        for cand in sorted(np.geomspace(u / 4, 4 * u, 241), key=lambda c: abs(math.log(c / u))):
+            try:
+                resonance_window(aero, beta, omega / cand)
+            except ValueError:
+                continue
+            hint = f"; the nearest --u-bar that keeps clear is about {cand:.3g}"
+            break
+        raise CommandError(f"at --mach {case.mach:g} the {what} frequency k = omega b / U = {k:.4g} (--u-bar {u:g}) "
+                           f"lies too close to an acoustic resonance for a StateSpace (lag) fit: {exc}{hint}") from None
+
+
 def _forced(args):
     import rotor_ss as rs
     case = _case(args, {"engine_order": ("forced.engine_order", "--engine-order"),
@@ -478,9 +662,10 @@ def _forced(args):
                         "omega_min": ("forced.omega_min", "--omega-min"),
                         "omega_max": ("forced.omega_max", "--omega-max"),
                         "points": ("forced.points", "--points")})
-    rotor, fit = case.rotor(), case.fit()
     n, u = case["forced.engine_order"], case["forced.u_bar"]
     omega = np.linspace(case["forced.omega_min"], case["forced.omega_max"], case["forced.points"])
+    # compressible: fitted on the resonance-free window about the forcing frequency k = omega / u_bar
+    rotor, fit = case.rotor(), _windowed_fit(case, u, float(np.mean(omega)), "forcing")
     resp = rs.engine_order_response(rotor, fit, u, n, omega)
     w_p, a_p, j_p = resp.peak()
     try:
@@ -504,7 +689,7 @@ def _forced(args):
                "direction": resp.direction, "omega": omega, "blade_amplitude": resp.blade_amplitude,
                "blade_phase_deg": np.rad2deg(resp.blade_phase),
                "peak": {"omega": w_p, "amplitude": a_p, "blade": int(j_p)},
-               "amplification": amp, "fit": _fit_info(fit)}
+               "amplification": amp, "fit": _fit_info(fit), "mach": case.mach}
         if hp is not None:
             out["half_power_damping"] = hp.damping_ratio
             out["eigenvalue_damping"] = hp.eigenvalue_damping_ratio
@@ -533,8 +718,9 @@ def _impulse(args):
     import rotor_ss as rs
     case = _case(args, {"impulse_blade": ("impulse.blade", "--blade"), "u_bar": ("impulse.u_bar", "--u-bar"),
                         "tau_max": ("impulse.tau_max", "--tau-max"), "points": ("impulse.points", "--points")})
-    rotor, fit = case.rotor(), case.fit()
     blade, u = case["impulse.blade"], case["impulse.u_bar"]
+    # compressible: fitted on the resonance-free window about the blades' frequency, k = 1 / u_bar
+    rotor, fit = case.rotor(), _windowed_fit(case, u, 1.0, "blades'")
     tau = np.linspace(0.0, case["impulse.tau_max"], case["impulse.points"])
     resp = rs.blade_impulse_response(rotor, fit, u, blade=blade, timepts=tau)
     y = np.atleast_2d(np.asarray(resp.outputs))
@@ -548,7 +734,7 @@ def _impulse(args):
     if args.json:
         out = {"case": case.describe(), "blade": blade, "u_bar": u, "tau": tau, "outputs": list(resp.output_labels),
                "alpha": y, "envelope_peak": peak, "envelope_peak_time": when, "decay_rate": decay,
-               "fit": _fit_info(fit)}
+               "fit": _fit_info(fit), "mach": case.mach}
         if args.figure:
             out["figure"] = str(args.figure)
         _emit_json(out)
@@ -720,15 +906,16 @@ def main(argv=None):
     if args.command is None:
         parser.print_help()
         return 2
-    from .._warnings import FitRangeWarning
+    from .._warnings import AcousticResonanceWarning, FitRangeWarning
     try:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", FitRangeWarning)
+            warnings.simplefilter("always", AcousticResonanceWarning)
             status = args.func(args)
         seen = set()
         for w in caught:
             text = str(w.message)
-            if issubclass(w.category, FitRangeWarning) and text not in seen:
+            if issubclass(w.category, (FitRangeWarning, AcousticResonanceWarning)) and text not in seen:
                 seen.add(text)
                 print(f"rotor-ss {args.command}: warning: {text}", file=sys.stderr)
         return status

@@ -25,8 +25,9 @@ validates one.
     through = "inertia"          # inertia (constant stiffness, (3-24)) | stiffness
     seed = 0                     # random pattern
 
-    [aero]                       # Chapter 2
-    model = "whitehead"          # whitehead (cascade) | theodorsen (isolated airfoil, (2-48)) | table
+    [aero]                       # Chapter 2 (Whitehead, Theodorsen); aero.mach > 0: compressible
+    model = "whitehead"          # whitehead | subsonic (cascade at any M) | theodorsen (isolated airfoil) | table
+    mach = 0.0                   # Mach number M = U / a, 0 <= M < 1 (> 0: subsonic cascade, Possio airfoil)
     # file = "cfd.npz"           # model "table": k, beta_deg, A (n_k, n_beta, 2, 2) [, axis, periodic]
     gap_chord = 1.0              # s/c
     stagger_deg = 45.0           # stagger angle xi, degrees
@@ -127,8 +128,11 @@ SCHEMA = {
         "seed": Key("int", 0, "seed of the random pattern", minimum=0),
     },
     "aero": {
-        "model": Key("str", "whitehead", "whitehead (cascade) | theodorsen (isolated airfoil, (2-48)) | table",
-                     choices=("whitehead", "theodorsen", "table")),
+        "model": Key("str", "whitehead", "whitehead (cascade) | subsonic (cascade at any M) | theodorsen "
+                     "(isolated airfoil) | table",
+                     choices=("whitehead", "subsonic", "theodorsen", "table")),
+        "mach": Key("float", 0.0, "Mach number M = U / a, 0 <= M < 1 (> 0: subsonic cascade, Possio airfoil)",
+                    minimum=0.0),
         "file": Key("str", None, "model 'table': .npz with k, beta_deg, A (n_k, n_beta, 2, 2), optional "
                     "axis, periodic (your CFD or test data; path relative to this file)", optional=True,
                     example="cfd.npz"),
@@ -166,7 +170,7 @@ SCHEMA = {
 _TABLE_DOCS = {
     "rotor": "the blades (thesis (3-6), (3-10), (3-11))",
     "mistuning": "thesis Section 3.3, (3-22)-(3-25)",
-    "aero": "Chapter 2: Whitehead's cascade or Theodorsen's isolated airfoil",
+    "aero": "Chapter 2 (Whitehead, Theodorsen); aero.mach > 0: compressible",
     "fit": "transient (Pade) airloads (2-15)-(2-24), Appendix A",
     "flutter": "search range of the reduced velocity u_bar = U / (omega_0 b)",
     "forced": "engine-order forced response (Chapter 4)",
@@ -317,15 +321,34 @@ class Case:
         return self.replace({"mistuning.pattern": "none"}).rotor()
 
     def aero(self):
-        """The aerodynamic model of ``[aero]`` (``WhiteheadCascade``, ``IsolatedAirfoil`` or ``TabulatedAero``)."""
+        """The aerodynamic model of ``[aero]``: ``WhiteheadCascade`` (``SubsonicCascade`` at aero.mach > 0 or
+        with model 'subsonic'), ``IsolatedAirfoil`` (Possio's at aero.mach > 0) or ``TabulatedAero``."""
         a = self.values["aero"]
-        return _aero(a["model"], a["gap_chord"], a["stagger_deg"], _table_key(a["file"]))
+        return _aero(a["model"], a["gap_chord"], a["stagger_deg"], _table_key(a["file"]), a["mach"])
 
-    def fit(self):
-        """The transient fit at the rotor's angles 2 pi r / N, about the elastic axis (cached in memory)."""
+    @property
+    def mach(self):
+        """The free-stream Mach number ``aero.mach``."""
+        return self.values["aero"]["mach"]
+
+    @property
+    def compressible(self):
+        """True when the aerodynamics are the compressible ones (aero.mach > 0 or model 'subsonic')."""
+        return self.values["aero"]["mach"] > 0 or self.values["aero"]["model"] == "subsonic"
+
+    def fit(self, k=None):
+        """The transient fit at the rotor's angles 2 pi r / N, about the elastic axis (cached in memory).
+
+        With ``k`` (a reduced frequency of interest) and compressible aerodynamics the fit is made on the
+        window about k that keeps clear of every acoustic resonance (:func:`rotor_ss.fit_near`,
+        docs/theory.md (C23)) instead of 0 <= k <= fit.k_max, which crosses them.
+        """
         a, f = self.values["aero"], self.values["fit"]
+        if k is not None and self.compressible:
+            return _fit_near(a["model"], a["gap_chord"], a["stagger_deg"], a["axis"], self.values["rotor"]["blades"],
+                             f["lags"], float(k), a["mach"])
         return _fit(a["model"], a["gap_chord"], a["stagger_deg"], a["axis"], self.values["rotor"]["blades"],
-                    f["method"], f["lags"], f["k_max"], _table_key(a["file"]))
+                    f["method"], f["lags"], f["k_max"], _table_key(a["file"]), a["mach"])
 
     @property
     def u_bar_range(self):
@@ -335,7 +358,12 @@ class Case:
     def describe_aero(self):
         """The aerodynamic model in a few words (its geometry only where it has one)."""
         a = self.values["aero"]
-        return {"whitehead": f"Whitehead cascade s/c = {a['gap_chord']:g}, stagger {a['stagger_deg']:g} deg",
+        cascade = f"s/c = {a['gap_chord']:g}, stagger {a['stagger_deg']:g} deg"
+        if self.compressible and a["model"] in ("whitehead", "subsonic"):
+            return f"subsonic cascade {cascade}, M = {a['mach']:g}"
+        if a["model"] == "theodorsen" and a["mach"] > 0:
+            return f"Possio isolated airfoil, M = {a['mach']:g}"
+        return {"whitehead": f"Whitehead cascade {cascade}",
                 "theodorsen": "Theodorsen isolated airfoil",
                 "table": f"tabulated coefficients {pathlib.Path(a['file'] or '').name}"}[a["model"]]
 
@@ -396,20 +424,30 @@ def load_table(path):
 
 
 @functools.lru_cache(maxsize=8)
-def _aero(model, gap_chord, stagger_deg, table=None):
-    from ..aero import IsolatedAirfoil, WhiteheadCascade
+def _aero(model, gap_chord, stagger_deg, table=None, mach=0.0):
+    from ..aero import IsolatedAirfoil, SubsonicCascade, WhiteheadCascade
     if model == "theodorsen":
-        return IsolatedAirfoil()
+        return IsolatedAirfoil(mach=mach)
     if model == "table":
         return load_table(table[0])
+    if model == "subsonic" or mach > 0:
+        return SubsonicCascade(gap_chord=gap_chord, stagger_deg=stagger_deg, mach=mach)
     return WhiteheadCascade(gap_chord=gap_chord, stagger_deg=stagger_deg)
 
 
 @functools.lru_cache(maxsize=16)
-def _fit(model, gap_chord, stagger_deg, axis, n_blades, method, lags, k_max, table=None):
+def _fit_near(model, gap_chord, stagger_deg, axis, n_blades, lags, k, mach):
+    from ..multiblade import fold_beta, interblade_phase_angles
+    from ..resonance import fit_near
+    aero = _aero(model, gap_chord, stagger_deg, None, mach)
+    return fit_near(aero, fold_beta(interblade_phase_angles(n_blades)), k, axis=axis, lags=lags)
+
+
+@functools.lru_cache(maxsize=16)
+def _fit(model, gap_chord, stagger_deg, axis, n_blades, method, lags, k_max, table=None, mach=0.0):
     from ..multiblade import interblade_phase_angles
     from ..transient import fit_transient
-    aero = _aero(model, gap_chord, stagger_deg, table)
+    aero = _aero(model, gap_chord, stagger_deg, table, mach)
     beta = interblade_phase_angles(n_blades)      # the isolated airfoil gives the same fit at every angle
     if method == "least-squares":
         return fit_transient(aero, beta, axis=axis, method="least-squares", lags=lags, k_max=k_max)
@@ -617,6 +655,12 @@ def _build_checked(raw, source, lines, path, overrides):
     if im["blade"] >= n:
         raise ConfigError(f"key 'impulse.blade' must be a blade 0..{n - 1}; got {im['blade']}",
                           **where("impulse", "blade"))
+    if a["mach"] >= 1.0:
+        raise ConfigError(f"key 'aero.mach' must be < 1: only subsonic flow is covered (supersonic rows, mach >= 1, "
+                          f"are not); got {a['mach']!r}", **where("aero", "mach"))
+    if a["model"] == "table" and a["mach"] > 0:
+        raise ConfigError("key 'aero.mach' does not apply to aero.model = 'table' (a table holds the coefficients "
+                          "at its own Mach number); leave it 0", **where("aero", "mach"))
     if a["model"] == "table":
         if a["file"] is None:
             raise ConfigError("key 'aero.file' is missing: aero.model = 'table' reads its coefficients from an "
