@@ -232,3 +232,19 @@ def test_bad_input_names_the_parameter(subsonic45):
         rs.mach_sweep({}, subsonic45, [0.5])
     assert isinstance(rs.aero_at_mach(rs.WhiteheadCascade(1.0, 45.0), 0.3), rs.SubsonicCascade)
     assert rs.aero_at_mach(rs.IsolatedAirfoil(), 0.3).mach == 0.3
+
+
+def test_operating_line_of_the_subsonic_cascade_by_both_routes(subsonic45):
+    """The matched point of an N = 3 rotor (nu = 86.2, midchord) on the line M = 0.11 u_bar (C24) with the
+    subsonic cascade itself: the frequency-domain route (C25, exact coefficients at each M) and the
+    StateSpace route (C26, a windowed fit per M) agree within 1e-4 (measured 1.3e-6), and the matched point
+    is a fixed point of the constant-M flutter speed: u_f(M(u*)) = u* (to 1e-6), M(u*) = 0.11 u*."""
+    rotor = rs.Rotor(3, inertia_ratio=NU, elastic_axis=0.5)
+    opts = dict(u_bar_range=(4.4, 4.8), n_scan=2, xtol=1e-7, k_range=(0.12, 0.4), n_k=16)
+    exact = rs.operating_line_flutter(rotor, subsonic45, 0.11, **opts)
+    ss = rs.operating_line_flutter(rotor, subsonic45, 0.11, method="state-space", **opts)
+    assert exact.kind == ss.kind == "flutter" and exact.interblade_phase_deg == pytest.approx(120.0)
+    assert abs(ss.u_bar / exact.u_bar - 1) < 1e-4 and ss.fit_error <= 1e-3
+    assert exact.mach == pytest.approx(0.11 * exact.u_bar, rel=1e-12) and 0.45 < exact.mach < 0.55
+    const = rs.mach_flutter(rotor, subsonic45, exact.mach, k_range=(0.12, 0.4), n_k=16)
+    assert const.u_bar == pytest.approx(exact.u_bar, rel=1e-6)
