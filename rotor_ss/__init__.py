@@ -34,6 +34,11 @@ from .disk import *  # noqa: F401,F403
 from . import resonance, compressible
 from .resonance import *  # noqa: F401,F403
 from .compressible import *  # noqa: F401,F403
+from . import maps
+from .maps import *  # noqa: F401,F403
+from . import wake, gust_transient
+from .wake import *  # noqa: F401,F403
+from .gust_transient import *  # noqa: F401,F403
 
 __version__ = "0.1.0"
 
@@ -42,4 +47,4 @@ __all__ = (["AcousticResonanceWarning", "ConvergenceWarning", "FitRangeWarning",
             "transient_from_rational_theodorsen", "JONES_THEODORSEN", "THESIS_THEODORSEN"]
            + list(_aero_all) + multiblade.__all__ + rotor.__all__ + model.__all__ + flutter.__all__
            + response.__all__ + travelingwave.__all__ + mistuning.__all__ + influence.__all__ + disk.__all__
-           + resonance.__all__ + compressible.__all__)
+           + resonance.__all__ + compressible.__all__ + maps.__all__ + wake.__all__ + gust_transient.__all__)
