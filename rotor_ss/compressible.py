@@ -219,8 +219,28 @@ def _promote(res, mach, aero, frequency_mach=None, **extra):
         if resonance is not None:
             notes.append(f"flutter at k = {res.k:.6g} lies {side} the acoustic resonance {resonance.describe()} "
                          f"(relative distance {abs(res.k / resonance.k - 1):.3g})")
+    if not res.unstable_at_start:
+        notes.extend(_unpaired_restabilizations(res.neutral_points))
     return MachFlutterResult(**fields, mach=float(mach), frequency_mach=frequency_mach, resonance=resonance,
                              resonance_side=side, notes=tuple(notes), **extra)
+
+
+def _unpaired_restabilizations(neutral_points):
+    """Notes for branches whose first neutral point restabilizes although the scan started stable: the k
+    method found no onset before it (u(k) can fold next to a cusp). unstable_ranges then counts the branch
+    unstable from u_bar = 0, the conservative reading; the notes say where to look."""
+    by_branch = {}
+    for p in neutral_points:
+        by_branch.setdefault(p["branch"], []).append(p)
+    notes = []
+    for pts in by_branch.values():
+        first = min(pts, key=lambda p: p["u_bar"])
+        if not first["onset"]:
+            notes.append(f"a branch restabilizes at u_bar = {first['u_bar']:.6g} (k = {first['k']:.6g}) with no onset "
+                         f"found below it although the scan starts stable (an onset the k method missed at an "
+                         f"acoustic cusp?); unstable_ranges counts it unstable from u_bar = 0: check the range with a "
+                         f"finer k grid there")
+    return notes
 
 
 def _fit_angles(rotor):

@@ -365,9 +365,9 @@ def test_coefficients_mach_is_prandtl_glauert_at_k_0(capsys):
 
 
 def test_fit_mach_names_the_resonances_it_crosses_on_stderr(capsys):
-    """The default fit 0 <= k <= 1 at M = 0.5 crosses the cusps of +-40 and 80 deg (C16): the JSON lists them
+    """The fit over 0 <= k <= 1 at M = 0.5 (here the three-point one) crosses the cusps of +-40 and 80 deg (C16): the JSON lists them
     and the AcousticResonanceWarning reaches stderr."""
-    status, out, err = run(capsys, "fit", "--mach", "0.5", "--json")
+    status, out, err = run(capsys, "fit", "--mach", "0.5", "--fit", "three-point", "--json")
     assert status == 0
     d = json.loads(out, parse_constant=_no_nan)
     crossed = {round(r["beta_deg"]): r["k"] for r in d["resonances"]}

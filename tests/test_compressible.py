@@ -248,3 +248,17 @@ def test_operating_line_of_the_subsonic_cascade_by_both_routes(subsonic45):
     assert exact.mach == pytest.approx(0.11 * exact.u_bar, rel=1e-12) and 0.45 < exact.mach < 0.55
     const = rs.mach_flutter(rotor, subsonic45, exact.mach, k_range=(0.12, 0.4), n_k=16)
     assert const.u_bar == pytest.approx(exact.u_bar, rel=1e-6)
+
+
+def test_unstable_ranges_from_neutral_points():
+    """unstable_ranges: each branch unstable from an onset to its next restabilization (inf: to the end),
+    the union sorted; a branch whose first neutral point restabilizes counts from u_bar = 0 (conservative),
+    and when the scan started stable a note says the k method found no onset before it (seen next to the
+    160 deg cusp at M = 0.8, docs/theory.md section 7)."""
+    from rotor_ss.compressible import _unpaired_restabilizations, unstable_ranges
+    p = lambda u, onset, branch: {"u_bar": u, "k": 1.0 / u, "onset": onset, "branch": branch}  # noqa: E731
+    pts = [p(0.8, True, 1), p(0.9, False, 1), p(3.0, True, 2), p(2.0, False, 3), p(1.0, True, 4), p(1.1, False, 4)]
+    assert unstable_ranges(pts) == [(0.0, 2.0), (3.0, np.inf)]
+    assert unstable_ranges(pts[:2] + pts[4:]) == [(0.8, 0.9), (1.0, 1.1)]
+    notes = _unpaired_restabilizations(pts)
+    assert len(notes) == 1 and "u_bar = 2" in notes[0] and "no onset" in notes[0]
