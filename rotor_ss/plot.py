@@ -31,6 +31,10 @@ function                          figure                                      ta
 :func:`impulse_plot`              thesis Figure 23                            ``TimeResponseData``
 ================================  ==========================================  ============================
 
+Compressible flow (issue 11): :func:`damping_against_phase_plot` (zeta_A against the interblade phase
+angle at several Mach numbers with the acoustic resonances marked, from ``damping_against_phase``) and
+:func:`mach_flutter_plot` (flutter speed against Mach number, from ``mach_sweep``).
+
 matplotlib is imported when a function is called, not with the module.
 """
 
@@ -47,7 +51,7 @@ __all__ = [
     "damping_sweep_plot", "damping_vs_phase_plot", "decay_rate_plot", "static_unbalance_plot", "flutter_points_plot",
     "monte_carlo_plot", "use_agg",
     "kussner_plot", "indicial_plot", "frequency_response_plot", "modal_response_plot", "impulse_plot", "save",
-    "quasi_steady_map_plot",
+    "quasi_steady_map_plot", "damping_against_phase_plot", "mach_flutter_plot",
 ]
 
 TYPE_NAMES = {(0, 0): "A_A", (0, 1): "A_B", (1, 0): "A_C", (1, 1): "A_D"}
@@ -1272,3 +1276,86 @@ def quasi_steady_map_plot(qs_map, ax=None, title=None, levels=None):
         a.grid(True, alpha=0.3)
     axes[0, 0].set_title(title or f"N = {qs_map.n_blades}, axis {qs_map.axis:g}: {qs_map.model}", fontsize=9)
     return _control_plot(fig, axes)
+
+
+# ---------------------------------------------------------------- compressible flow (issue 11)
+def damping_against_phase_plot(result, ax=None, title=None):
+    """Aerodynamic damping against interblade phase angle at several Mach numbers, resonances marked.
+
+    The field's standard picture of single-degree-of-freedom flutter of a compressible row: one
+    curve zeta_A(beta) per Mach number at one reduced frequency, and at each Mach number the two
+    phase angles where that frequency is an acoustic resonance (docs/theory.md (C21)) as dotted
+    lines in the curve's colour; between them one acoustic mode is cut on (radiates). zeta_A < 0
+    is flutter without structural damping (thesis (B7)).
+
+    Parameters
+    ----------
+    result : PhaseDamping
+        From :func:`rotor_ss.damping_against_phase`.
+
+    Returns
+    -------
+    control.ControlPlot
+    """
+    fig, axes = _axes(ax, figsize=(7.5, 4.6))
+    a = axes[0, 0]
+    for c, (m, b, z, marks) in enumerate(zip(result.mach, np.atleast_2d(result.beta), result.zeta,
+                                             result.resonant_beta)):
+        order = np.argsort(b)
+        a.plot(np.rad2deg(b[order]), z[order], color=f"C{c % 10}", label=f"M = {m:g}")
+        for b in np.rad2deg(marks):
+            a.axvline(b, color=f"C{c % 10}", lw=0.9, ls=":")
+    a.axhline(0.0, color="k", lw=0.8)
+    a.axvline(0.0, color="0.6", lw=0.6)
+    a.set_xlabel("interblade phase angle beta, deg (> 0 forward, < 0 backward)")
+    a.set_ylabel(f"aerodynamic damping zeta_A ({result.dof})")
+    a.set_xlim(-180, 180)
+    a.set_xticks(np.arange(-180, 181, 45))
+    a.grid(True, alpha=0.3)
+    a.set_title(title or f"k = {result.k:g}; dotted: acoustic resonances (one mode cut on between them)",
+                fontsize=9)
+    leg = a.legend(fontsize=8)
+    return _control_plot(fig, axes, legend=leg)
+
+
+def mach_flutter_plot(sweep, ax=None, title=None):
+    """Flutter speed u_bar against Mach number, one curve per rotor (docs/theory.md section 7).
+
+    The line is the persistent flutter speed at each Mach number (above it the rotor stays unstable);
+    where the lowest onset lies below it (a narrow instability next to an acoustic resonance that
+    restabilizes, a "bubble") the unstable range is drawn as a bar and the onset as an open marker.
+    Points whose flutter is not a bubble are labelled (first rotor) with the dominant interblade
+    phase angle of the mode (the critical wave changes with Mach number).
+
+    Parameters
+    ----------
+    sweep : MachSweep
+        From :func:`rotor_ss.mach_sweep`.
+
+    Returns
+    -------
+    control.ControlPlot
+    """
+    fig, axes = _axes(ax, figsize=(7, 4.6))
+    a = axes[0, 0]
+    u = sweep.u_bar
+    up = sweep.persistent_u_bar
+    phase = sweep.interblade_phase_deg
+    styles = ["o-", "s--", "^-."]
+    for i, name in enumerate(sweep.names):
+        color = f"C{i % 10}"
+        a.plot(sweep.mach, up[i], styles[i % 3], color=color, label=f"{name} (persistent)", ms=5)
+        for j, (m, res) in enumerate(zip(sweep.mach, sweep.results[i])):
+            for lo_, hi_ in getattr(res, "bubbles", []):
+                a.plot([m, m], [lo_, hi_], color=color, lw=4, alpha=0.5, solid_capstyle="butt")
+            if np.isfinite(u[i, j]) and not np.isclose(u[i, j], up[i, j]):
+                a.plot([m], [u[i, j]], styles[i % 3][0], color=color, mfc="none", ms=7)
+            elif i == 0 and np.isfinite(u[i, j]):
+                a.annotate(f"{phase[i, j]:.0f}", (m, u[i, j]), textcoords="offset points", xytext=(4, 4), fontsize=7)
+    a.set_xlabel("Mach number M")
+    a.set_ylabel("flutter speed u_bar = U / (omega_0 b)")
+    a.grid(True, alpha=0.3)
+    a.set_title(title or f"flutter speed against Mach number ({sweep.method}); open markers: onsets of bubbles "
+                "next to acoustic resonances", fontsize=8)
+    leg = a.legend(fontsize=8)
+    return _control_plot(fig, axes, legend=leg)

@@ -106,9 +106,12 @@ BENCHMARK_RESULTS = {"aero.py": ("seconds_per_point", "max_error", "compressible
                      "mistuning.py": ("speedup", "floor_ratio", "max_rel_diff"),
                      "tuned.py": ("speedup", "max_abs_diff"),
                      "fits.py": ("three_point_max_error", "lsq3_max_error", "ratio"),
-                     "map.py": ("speedup_batched", "worker_scaling", "max_rel_diff")}
+                     "map.py": ("speedup_batched", "worker_scaling", "max_rel_diff"),
+                     "compressible_fits.py": ("thesis_mach05_rel_diff", "thesis_mach05_window_error",
+                                              "window_margin0.25_lags3_max_error")}
 BENCHMARK_LIMITS = {"max_rel_diff": 1e-9, "max_abs_diff": 1e-9, "lsq3_max_error": 1e-3, "max_error": 1e-6,
-                    "compressible_max_error": 1e-6, "kussner_max_error": 1e-8}
+                    "compressible_max_error": 1e-6, "kussner_max_error": 1e-8,
+                    "thesis_mach05_rel_diff": 5e-3, "thesis_mach05_window_error": 1e-3}
 BENCHMARKS = pathlib.Path(__file__).resolve().parents[1] / "benchmarks"
 SCRIPTS = sorted(p.name for p in BENCHMARKS.glob("[!_]*.py"))
 QUICK = [name for name in SCRIPTS if "--quick" in (BENCHMARKS / name).read_text()]      # with a quick mode
