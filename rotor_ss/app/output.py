@@ -10,8 +10,8 @@ from __future__ import annotations
 import contextlib
 import os
 import pathlib
+import secrets
 import shutil
-import tempfile
 
 PREFIX = ".rotor_ss_"          # hidden temporaries beside the output (a test looks for none left)
 
@@ -34,6 +34,14 @@ def check_writable(directory):
                 raise PermissionError(f"cannot write into {path}: {part} is not writable")
             return path
     return path
+
+
+def _fresh_name(directory, suffix=""):
+    """A hidden name in ``directory`` that nothing holds yet (the caller creates it exclusively)."""
+    while True:
+        path = directory / f"{PREFIX}{secrets.token_hex(6)}{suffix}"
+        if not os.path.lexists(path):
+            return path
 
 
 def _umask():
@@ -85,10 +93,13 @@ class AtomicDirectory:
         self.created = []
 
     def __enter__(self):
-        self.created = _make_parents(self.final.parent)
         try:
-            self.tmp = pathlib.Path(tempfile.mkdtemp(prefix=PREFIX, dir=self.final.parent))
+            self.created = _make_parents(self.final.parent)
+            self.tmp = _fresh_name(self.final.parent)        # named before it exists: an interrupt between
+            os.mkdir(self.tmp, 0o700)                        # its creation and the block still removes it
         except BaseException:
+            if self.tmp is not None:
+                shutil.rmtree(self.tmp, ignore_errors=True)
             _remove_created(self.created)
             raise
         return self
@@ -102,13 +113,13 @@ class AtomicDirectory:
         try:
             if exc_type is None:
                 if not self.final.exists():
-                    os.chmod(self.tmp, 0o777 & ~_umask())    # mkdtemp's 0700 is for the temporary only
+                    os.chmod(self.tmp, 0o777 & ~_umask())    # 0700 is for the temporary only
                     os.rename(self.tmp, self.final)          # one step: the whole output or nothing
                 else:
                     self._move_into_existing()
                 done = True
         finally:
-            if self.tmp.exists():
+            if self.tmp is not None and self.tmp.exists():
                 shutil.rmtree(self.tmp, ignore_errors=True)
             if not done:
                 _remove_created(self.created)
@@ -146,13 +157,12 @@ def atomic_file(path):
     """
     path = pathlib.Path(path)
     home = _nearest_existing(path.parent.absolute())
-    fd, name = tempfile.mkstemp(prefix=PREFIX, suffix=path.suffix, dir=home)
-    os.close(fd)
-    tmp = pathlib.Path(name)
+    tmp = _fresh_name(home, path.suffix)
     created = []
     try:
+        os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
         yield tmp
-        os.chmod(tmp, 0o666 & ~_umask())                    # mkstemp's 0600 is for the temporary only
+        os.chmod(tmp, 0o666 & ~_umask())                    # 0600 is for the temporary only
         created = _make_parents(path.parent.absolute())
         os.replace(tmp, path)
     except BaseException:
