@@ -7,11 +7,30 @@ functions trust their inputs.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import numbers
+import sys
+import warnings
 
 import numpy as np
 
+from ._warnings import UnitWarning
+
 __all__ = [
+    "WorkLimitError",
+    "work_limits",
+    "check_work",
+    "check_eig_work",
+    "user_stacklevel",
+    "check_unit",
+    "flag",
+    "text",
+    "seed",
+    "complex_scalar",
+    "tolerance",
+    "check_timepts",
+    "check_beta",
     "real_array",
     "positive_scalar",
     "nonnegative_scalar",
@@ -34,6 +53,23 @@ __all__ = [
 ]
 
 
+def user_stacklevel():
+    """The ``stacklevel`` of ``warnings.warn`` that points at the first frame outside rotor_ss (the user's call)."""
+    frame, level = sys._getframe(1), 1
+    while frame is not None and frame.f_globals.get("__name__", "").startswith("rotor_ss"):
+        frame, level = frame.f_back, level + 1
+    return level
+
+
+def _has_bool(value, depth=0, budget=None):
+    """True when a (nested) list or tuple holds a bool: numpy would turn [1.0, True] into floats silently."""
+    if isinstance(value, (bool, np.bool_)):
+        return True
+    if depth < 4 and isinstance(value, (list, tuple)):
+        return any(_has_bool(v, depth + 1) for v in value[:10000])
+    return False
+
+
 def _show(value, limit=6):
     """Short text of a value for an error message."""
     arr = np.asarray(value)
@@ -43,7 +79,7 @@ def _show(value, limit=6):
 
 
 def real_array(name, value, *, minimum=None, strict=False, maximum=None,
-               finite=True, ndim=None, allowed=None):
+               finite=True, ndim=None, allowed=None, unit=None):
     """Return ``value`` as a float ndarray, checked.
 
     Parameters
@@ -60,9 +96,21 @@ def real_array(name, value, *, minimum=None, strict=False, maximum=None,
         Allowed numbers of dimensions.
     allowed : str, optional
         Text describing what is allowed, for the message.
+    unit : {"deg", "rad"}, optional
+        Warn (:class:`~rotor_ss.UnitWarning`) when the values look like the other unit
+        (:func:`check_unit`). By the package's naming rule (angles are radians unless the name
+        ends in ``_deg``) a name ending in ``_deg`` means degrees and the interblade phase angle
+        ``beta`` radians, so those need no ``unit``.
+
+    Booleans are refused (``True`` is not a number: it hides a mistaken argument), also inside
+    a list such as ``[1.0, True]`` that numpy would turn into floats.
     """
     if isinstance(value, (str, bytes)):
         raise TypeError(f"{name} must be a real number or array of real numbers; got {value!r}")
+    if isinstance(value, type) or value is None:
+        raise TypeError(f"{name} must be a real number or array of real numbers; got {value!r}")
+    if _has_bool(value):
+        raise TypeError(f"{name} must be real numbers, not booleans; got {_show(value)}")
     try:
         arr = np.asarray(value)
     except Exception as exc:  # ragged lists and similar
@@ -91,7 +139,71 @@ def real_array(name, value, *, minimum=None, strict=False, maximum=None,
             raise ValueError(f"{name} must be {what}; got {_show(value)}")
     if maximum is not None and np.any(arr > maximum):
         raise ValueError(f"{name} must be {what}; got {_show(value)}")
+    unit = unit or _unit_of_name(name)
+    if unit is not None:
+        check_unit(name, arr, unit)
     return arr
+
+
+def _unit_of_name(name):
+    """The unit the package's naming rule gives a parameter: degrees for ``*_deg``, radians for ``beta``."""
+    if name.endswith("_deg"):
+        return "deg"
+    if name == "beta" or name.startswith("beta["):
+        return "rad"
+    return None
+
+
+#: Largest |value| of a ``*_deg`` parameter that still looks like radians (pi / 2 and a little).
+_RADIAN_LOOKING = 1.6
+#: A mistuning level (a standard deviation or largest deviation of the blade frequencies, a fraction of the
+#: mean) above this looks like percent.
+_PERCENT_LOOKING = 0.5
+
+
+def check_unit(name, value, unit, *, level=None):
+    """Warn (:class:`~rotor_ss.UnitWarning`, naming the unit) when a legal value looks like a unit mistake.
+
+    Parameters
+    ----------
+    name : str
+        The parameter.
+    value : array_like
+        Its (already validated) values.
+    unit : {"deg", "rad", "fraction"}
+        * "deg": a parameter in degrees whose nonzero values all lie within +-1.6 (below pi / 2 and a
+          little) looks like radians (stagger 0.785 for 45 deg).
+        * "rad": an angle in radians whose values are all whole numbers and some beyond 2 pi looks like
+          degrees (beta = 36 for 36 deg).
+        * "fraction": a mistuning level (fraction of the mean blade frequency) above 0.5 looks like percent
+          (5 for 5 %).
+    level : float, optional
+        For "fraction": the level the value stands for, if not the value itself (e.g. ``ratio - 1`` of a
+        frequency ratio).
+    """
+    arr = np.asarray(value, dtype=float)
+    fin = arr[np.isfinite(arr)]
+    if fin.size == 0:
+        return
+    big = float(np.abs(fin).max())
+    if unit == "deg":
+        if 0.0 < big <= _RADIAN_LOOKING:
+            warnings.warn(f"{name} = {_show(value)} is in degrees but looks like radians ({_show(value)} rad = "
+                          f"{_show(np.rad2deg(value))} deg); give degrees (numpy.rad2deg)", UnitWarning,
+                          stacklevel=user_stacklevel())
+    elif unit == "rad":
+        if big > 2.0 * np.pi and np.all(fin == np.round(fin)):
+            warnings.warn(f"{name} = {_show(value)} is in radians but looks like degrees ({_show(value)} deg = "
+                          f"{_show(np.deg2rad(value))} rad); give radians (numpy.deg2rad)", UnitWarning,
+                          stacklevel=user_stacklevel())
+    elif unit == "fraction":
+        lv = big if level is None else float(level)
+        if lv > _PERCENT_LOOKING:
+            warnings.warn(f"{name} = {_show(value)} means {100 * lv:.4g} % mistuning of the blade frequencies; a "
+                          f"mistuning level is a fraction of the mean frequency (0.05 for 5 %), did you give "
+                          f"percent?", UnitWarning, stacklevel=user_stacklevel())
+    else:
+        raise ValueError(f"unit must be 'deg', 'rad' or 'fraction'; got {unit!r}")
 
 
 def _bounds_text(minimum, strict, maximum, finite):
@@ -122,22 +234,84 @@ def nonnegative_scalar(name, value, *, allowed=None):
 
 
 def integer(name, value, *, minimum=None, maximum=None):
-    """Return an int; floats with integral values are refused (they hide mistakes)."""
-    if isinstance(value, bool) or not isinstance(value, (numbers.Integral, np.integer)):
-        raise TypeError(f"{name} must be an integer; got {value!r} of type {type(value).__name__}")
+    """Return an int; floats with integral values are refused (they hide mistakes), and so are booleans."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Integral, np.integer)):
+        shown = repr(value) if not isinstance(value, numbers.Integral) or abs(value) < 10**30 else "a huge integer"
+        raise TypeError(f"{name} must be an integer; got {shown} of type {type(value).__name__}")
     value = int(value)
-    if minimum is not None and value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}; got {value}")
-    if maximum is not None and value > maximum:
-        raise ValueError(f"{name} must be an integer <= {maximum}; got {value}")
+    if (minimum is not None and value < minimum) or (maximum is not None and value > maximum):
+        if minimum is not None and maximum is not None:
+            bounds = f"in {minimum}..{maximum}"
+        else:
+            bounds = f">= {minimum}" if minimum is not None else f"<= {maximum}"
+        shown = str(value) if abs(value) < 10**30 else f"about {float(value):.3g}"
+        raise ValueError(f"{name} must be an integer {bounds}; got {shown}")
     return value
 
 
 def choice(name, value, options):
     """Return ``value`` if it is one of ``options``."""
-    if value not in options:
+    if all(isinstance(o, str) for o in options):
+        ok = isinstance(value, str) and value in options
+    else:
+        try:
+            ok = not isinstance(value, (bool, np.bool_, np.ndarray)) and value in options
+        except (TypeError, ValueError):
+            ok = False
+    if not ok:
         raise ValueError(f"{name} must be one of {', '.join(repr(o) for o in options)}; got {value!r}")
     return value
+
+
+def flag(name, value):
+    """A yes/no option: ``True`` or ``False`` (numpy booleans too); anything else is a TypeError."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False; got {value!r} of type {type(value).__name__}")
+    return bool(value)
+
+
+def text(name, value, *, optional=True):
+    """A name (str), or None when ``optional``."""
+    if value is None and optional:
+        return None
+    if not isinstance(value, str):
+        raise TypeError(f"{name} must be a string{' or None' if optional else ''}; got {value!r} of type "
+                        f"{type(value).__name__}")
+    return value
+
+
+def seed(value, name="seed"):
+    """A random seed: None, an integer >= 0, a numpy ``SeedSequence`` or ``Generator`` (returned as given)."""
+    if value is None or isinstance(value, (np.random.Generator, np.random.SeedSequence)):
+        return value
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Integral, np.integer)):
+        raise TypeError(f"{name} must be None, an integer >= 0 or a numpy.random.Generator; got {value!r} of "
+                        f"type {type(value).__name__}")
+    return integer(name, value, minimum=0)
+
+
+def complex_scalar(name, value, *, nonzero=False, allowed=None):
+    """A finite complex number (not a bool, a string or an array)."""
+    what = allowed or ("a finite, nonzero complex number" if nonzero else "a finite complex number")
+    if isinstance(value, (bool, np.bool_, str, bytes)) or not isinstance(value, (numbers.Number, np.number)):
+        raise TypeError(f"{name} must be {what}; got {value!r} of type {type(value).__name__}")
+    z = complex(value)
+    if not np.isfinite(z) or (nonzero and z == 0):
+        raise ValueError(f"{name} must be {what}; got {value!r}")
+    return z
+
+
+#: Smallest and largest relative tolerance of the root refinements: below 1e-15 the iteration only meets the
+#: round-off of double precision (and spins to its iteration limit), above 0.1 the answer is a guess.
+TOLERANCE_RANGE = (1e-15, 0.1)
+
+
+def tolerance(name, value):
+    """A (relative) tolerance of an iterative refinement, within :data:`TOLERANCE_RANGE`."""
+    lo, hi = TOLERANCE_RANGE
+    return float(real_array(name, value, minimum=lo, maximum=hi, ndim=0,
+                            allowed=f"a tolerance within {lo:g}..{hi:g} (below {lo:g} is round-off of double "
+                                    "precision, above it a guess)"))
 
 
 def scalar_or_pair(name, value, check):
@@ -157,9 +331,16 @@ def scalar_or_pair(name, value, check):
 
 def complex_array(name, value):
     """Return ``value`` as a finite complex ndarray (airforce coefficients A_R + i A_I, ...)."""
-    if isinstance(value, (str, bytes)):
+    if isinstance(value, (str, bytes, type)) or value is None:
         raise TypeError(f"{name} must be (complex) numbers; got {value!r}")
-    arr = np.asarray(value)
+    if _has_bool(value):
+        raise TypeError(f"{name} must be (complex) numbers, not booleans; got {_show(value)}")
+    try:
+        arr = np.asarray(value)
+    except Exception as exc:  # ragged lists and similar
+        raise ValueError(f"{name} must be a (complex) number or array; got {value!r}") from exc
+    if arr.dtype == bool:
+        raise TypeError(f"{name} must be (complex) numbers, not booleans; got {_show(value)}")
     if arr.dtype == object or not np.issubdtype(arr.dtype, np.number):
         raise TypeError(f"{name} must be (complex) numbers; got {value!r}")
     arr = arr.astype(complex)
@@ -168,8 +349,21 @@ def complex_array(name, value):
     return arr
 
 
+def _what(value):
+    """'the class X', 'None', or 'a X' for an error message about a wrong kind of object."""
+    if isinstance(value, type):
+        return f"the class {value.__name__} itself (create an instance)"
+    if value is None:
+        return "None"
+    return f"{value!r} of type {type(value).__name__}" if len(repr(value)) < 80 else f"a {type(value).__name__}"
+
+
 def aero_model(aero, name="aero"):
-    """An aerodynamic model: anything with ``coefficients(k, beta, axis)``."""
+    """An aerodynamic model: an instance with ``coefficients(k, beta, axis)`` (not the class itself)."""
+    if isinstance(aero, type):
+        raise TypeError(f"{name} must be an aerodynamic model instance, e.g. {aero.__name__}(...) "
+                        f"(WhiteheadCascade(gap_chord=1.0, stagger_deg=45.0), IsolatedAirfoil()); got the class "
+                        f"{aero.__name__} itself")
     if not callable(getattr(aero, "coefficients", None)):
         raise TypeError(f"{name} must be an aerodynamic model with a coefficients(k, beta, axis) method "
                         f"(WhiteheadCascade, IsolatedAirfoil, TabulatedAero, ...); got {aero!r}")
@@ -209,21 +403,36 @@ def interblade_phases(beta, n_blades=None, name="beta"):
     return np.atleast_1d(beta)
 
 
+#: Largest reduced velocity U / (omega_0 b) accepted. Real blade rows have u_bar of order 1 to 100; beyond 1e6
+#: the airloads (~u_bar^2) would overflow or swamp the structure by more than the round-off of the eigenvalues.
+MAX_U_BAR = 1e6
+#: Smallest upper end of a u_bar search range: below it the airloads are below the round-off of the structure
+#: and the scan would meet the transient fit only far beyond its range (k = gamma / u_bar > 1e6).
+MIN_U_BAR_MAX = 1e-6
+#: Range of the reference frequency omega_0 in rad/s (blade frequencies lie between about 1 and 1e5 rad/s).
+OMEGA_0_RANGE = (1e-6, 1e9)
+
+
 def check_u_bar(value, name="u_bar"):
-    """Reduced velocities u_bar = U / (omega_0 b) >= 0 (array or scalar), as a float ndarray."""
-    return real_array(name, value, minimum=0.0, allowed="finite and >= 0 (reduced velocity U / (omega_0 b))")
+    """Reduced velocities 0 <= u_bar = U / (omega_0 b) <= MAX_U_BAR (array or scalar), as a float ndarray."""
+    return real_array(name, value, minimum=0.0, maximum=MAX_U_BAR,
+                      allowed=f"finite, >= 0 and <= {MAX_U_BAR:g} (reduced velocity U / (omega_0 b), of order "
+                              "1-100 for blade rows)")
 
 
 def check_omega_0(omega_0):
-    """The reference frequency omega_0 (rad/s) of a model in physical time, a finite float > 0."""
-    return positive_scalar("omega_0", omega_0, allowed="finite and > 0 (reference frequency, rad/s)")
+    """The reference frequency omega_0 (rad/s) of a model in physical time, within OMEGA_0_RANGE."""
+    lo, hi = OMEGA_0_RANGE
+    return float(real_array("omega_0", omega_0, minimum=lo, maximum=hi, ndim=0,
+                            allowed=f"a reference frequency in rad/s within {lo:g}..{hi:g}"))
 
 
 def check_rotor(value, name="rotor"):
     """A :class:`rotor_ss.Rotor`."""
     from .rotor import Rotor
     if not isinstance(value, Rotor):
-        raise TypeError(f"{name} must be a rotor_ss.Rotor; got {type(value).__name__}")
+        raise TypeError(f"{name} must be a rotor_ss.Rotor (e.g. Rotor(9, inertia_ratio=86.2, elastic_axis=0.5)); "
+                        f"got {_what(value)}")
     return value
 
 
@@ -231,24 +440,57 @@ def check_fit(value, name="fit"):
     """A :class:`rotor_ss.TransientAero` (transient coefficients)."""
     from .transient import TransientAero
     if not isinstance(value, TransientAero):
+        hint = ""
+        if not isinstance(value, type) and callable(getattr(value, "coefficients", None)):
+            hint = (" -- an aerodynamic model gives exact coefficients; make its transient fit first, "
+                    "rotor_ss.fit_transient(aero, rotor_ss.interblade_phase_angles(N), axis=...)")
         raise TypeError(f"{name} must be a rotor_ss.TransientAero (transient coefficients, e.g. from fit_transient "
-                        f"or TransientAero.from_table); got {type(value).__name__}")
+                        f"or TransientAero.from_table); got {_what(value)}{hint}")
     return value
 
 def check_u_bar_range(u_bar_range, infinite_max=False):
-    """(u_min, u_max) with u_max > u_min >= 0; ``infinite_max`` lets u_max be inf (no upper limit)."""
-    allowed = "(u_min, u_max), reduced velocities >= 0" + (" (u_max may be inf)" if infinite_max else ", finite")
+    """(u_min, u_max) with MIN_U_BAR_MAX <= u_max > u_min >= 0, u_max <= MAX_U_BAR; ``infinite_max`` lets
+    u_max be inf (no upper limit: the neutral points of a k scan)."""
+    top = "inf" if infinite_max else f"{MAX_U_BAR:g}"
+    allowed = (f"(u_min, u_max) with {MIN_U_BAR_MAX:g} <= u_max <= {top} and 0 <= u_min < u_max (reduced "
+               "velocities U / (omega_0 b))")
     rng = real_array("u_bar_range", u_bar_range, minimum=0.0, ndim=1, finite=not infinite_max, allowed=allowed)
-    if rng.size != 2 or not np.isfinite(rng[0]) or not rng[1] > rng[0]:
-        raise ValueError(f"u_bar_range must be (u_min, u_max) with u_max > u_min >= 0, u_min finite; "
-                         f"got {u_bar_range!r}")
+    if rng.size != 2 or not np.isfinite(rng[0]) or not rng[1] > rng[0] or rng[0] > MAX_U_BAR:
+        raise ValueError(f"u_bar_range must be {allowed}; got {u_bar_range!r}")
+    if rng[1] < MIN_U_BAR_MAX:
+        raise ValueError(f"u_bar_range must be {allowed}; got {u_bar_range!r}: below u_bar = {MIN_U_BAR_MAX:g} the "
+                         "airloads (~u_bar^2) are below the round-off of the structure's, nothing can be decided")
+    if not infinite_max and rng[1] > MAX_U_BAR:
+        raise ValueError(f"u_bar_range must be {allowed}; got {u_bar_range!r}")
     return float(rng[0]), float(rng[1])
 
 
+#: The elastic axis eta (fraction of chord aft of the leading edge) accepted: one chord beyond either edge.
+#: The transfer formulas after thesis (2-33) hold for any eta, but a typical section pitches about a point of
+#: its chord (0 <= eta <= 1, warned outside); farther out than a chord it is no blade section.
+AXIS_RANGE = (-1.0, 2.0)
+
+
 def check_axis(value, name="elastic_axis"):
-    """An elastic-axis location eta (fraction of chord aft of the leading edge), a finite float."""
-    return float(real_array(name, value, ndim=0, allowed="a finite fraction of chord aft of the leading edge "
-                                                         "(0 = leading edge, 0.5 = midchord)"))
+    """An elastic-axis location eta (fraction of chord aft of the leading edge), within AXIS_RANGE.
+
+    0 <= eta <= 1 (on the chord) is the usual place; within one chord outside it the value is accepted with
+    a :class:`~rotor_ss.UnitWarning`; beyond it refused (50 looks like percent: give 0.5).
+    """
+    lo, hi = AXIS_RANGE
+    allowed = (f"a fraction of chord aft of the leading edge within {lo:g}..{hi:g} (0 = leading edge, 0.5 = "
+               "midchord, 1 = trailing edge; an elastic axis lies on or near the chord)")
+    arr = real_array(name, value, ndim=0, allowed=allowed)
+    eta = float(arr)
+    if not lo <= eta <= hi:
+        hint = f"; {eta:g} looks like percent of chord: give {eta / 100:g}" if 1.0 < eta <= 100.0 else ""
+        raise ValueError(f"{name} must be {allowed}; got {value!r}{hint}")
+    if not 0.0 <= eta <= 1.0:
+        where = "ahead of the leading edge" if eta < 0 else "behind the trailing edge"
+        warnings.warn(f"{name} = {eta:g} lies off the chord ({where}): eta is a fraction of chord aft of the "
+                      "leading edge, 0..1 on the blade (0.5 = midchord); is that the axis you meant?", UnitWarning,
+                      stacklevel=user_stacklevel())
+    return eta
 
 
 def axis_of(rotor, aero):
@@ -272,3 +514,138 @@ def axis_of(rotor, aero):
     raise ValueError(f"the elastic axis is not given: {type(aero).__name__} computes coefficients about any axis, "
                      "so give it with the structure, Rotor(..., elastic_axis=eta) (eta = fraction of chord aft of "
                      "the leading edge, 0.5 = midchord)")
+
+
+def check_beta(value, name="beta", ndim=None):
+    """Interblade phase angles in radians, finite (a float ndarray); degree-looking values warn (UnitWarning)."""
+    return real_array(name, value, ndim=ndim, unit="rad",
+                      allowed="finite interblade phase angles in radians (2 pi r / N)")
+
+
+def check_timepts(timepts, name="timepts"):
+    """Times of a simulation: a 1-d array of at least two finite times, strictly increasing, from t >= 0.
+
+    python-control starts the response at ``timepts[0]``: an impulse or an initial state is applied there,
+    so a negative first time would put it before t = 0.
+    """
+    t = real_array(name, timepts, ndim=1, allowed="a 1-d array of finite, increasing times >= 0")
+    if t.size < 2:
+        raise ValueError(f"{name} must hold at least 2 times; got {t.size}")
+    if t[0] < 0:
+        raise ValueError(f"{name} must start at a time >= 0 (the impulse or initial state is applied at "
+                         f"timepts[0]); got timepts[0] = {t[0]:g}")
+    bad = np.flatnonzero(np.diff(t) <= 0)
+    if bad.size:
+        raise ValueError(f"{name} must be strictly increasing; timepts[{bad[0] + 1}] = {t[bad[0] + 1]:g} does not "
+                         f"exceed timepts[{bad[0]}] = {t[bad[0]]:g}")
+    return t
+
+
+# ------------------------------------------------------------------ work estimates
+class WorkLimitError(ValueError):
+    """An analysis would take longer or need more memory than the limits of :func:`work_limits` allow.
+
+    The message gives the estimate and how to proceed (a smaller problem, another route, or raising the
+    limits with ``rotor_ss.work_limits``). A ``ValueError``: the input asked for too much.
+    """
+
+
+#: Default limits: estimated seconds of computation and bytes of memory of one call.
+DEFAULT_SECONDS = 120.0
+DEFAULT_MEMORY = 4e9
+#: Floating-point operations per second assumed by the estimates (one core of numpy's LAPACK) and the cost of
+#: one small batched eigenvalue or linear problem beyond its flops (the loop overhead), in seconds.
+FLOP_RATE = 1e9
+CALL_OVERHEAD = 2e-5
+
+_LIMITS = contextvars.ContextVar("rotor_ss_work_limits", default=(DEFAULT_SECONDS, DEFAULT_MEMORY))
+
+
+@contextlib.contextmanager
+def work_limits(seconds=None, memory_gb=None):
+    """Change the work limits beyond which the analyses refuse to start (a context manager).
+
+    Every analysis that can grow without bound (many blades, long grids of u_bar, k, frequencies or
+    times, many Monte Carlo samples) estimates its work first -- floating-point operations (e.g. the state
+    dimension cubed times the number of eigenvalue problems) and memory -- and raises
+    :class:`WorkLimitError` beyond the limits, by default about 2 minutes and 4 GB.
+
+    Parameters
+    ----------
+    seconds : float, optional
+        Largest estimated computing time of one call (at ``FLOP_RATE`` operations per second).
+    memory_gb : float, optional
+        Largest estimated memory of one call, in GB (1e9 bytes).
+
+    Examples
+    --------
+    >>> import rotor_ss as rs
+    >>> with rs.work_limits(seconds=3600, memory_gb=16):        # doctest: +SKIP
+    ...     res = rs.find_flutter(big_rotor, fit)
+    """
+    old_s, old_m = _LIMITS.get()
+    new_s = old_s if seconds is None else positive_scalar("seconds", seconds)
+    new_m = old_m if memory_gb is None else 1e9 * positive_scalar("memory_gb", memory_gb)
+    token = _LIMITS.set((new_s, new_m))
+    try:
+        yield
+    finally:
+        _LIMITS.reset(token)
+
+
+def check_work(what, *, flops=0.0, memory=0.0, calls=0.0, advice=""):
+    """Refuse (WorkLimitError) a computation whose estimate exceeds the limits of :func:`work_limits`.
+
+    Parameters
+    ----------
+    what : str
+        The computation, for the message (e.g. "find_flutter: 41 eigenvalue problems of 45 states").
+    flops : float
+        Estimated floating-point operations.
+    memory : float
+        Estimated peak memory in bytes.
+    calls : float
+        Number of small problems solved (each costs ``CALL_OVERHEAD`` seconds beyond its flops).
+    advice : str
+        How to proceed with less work.
+
+    Returns
+    -------
+    float
+        The estimated seconds.
+    """
+    seconds = float(flops) / FLOP_RATE + float(calls) * CALL_OVERHEAD
+    max_s, max_m = _LIMITS.get()
+    if seconds > max_s or memory > max_m:
+        parts = []
+        if seconds > max_s:
+            parts.append(f"about {_duration(seconds)} of computing (limit {_duration(max_s)})")
+        if memory > max_m:
+            parts.append(f"about {memory / 1e9:.3g} GB of memory (limit {max_m / 1e9:.3g} GB)")
+        raise WorkLimitError(f"{what} needs {' and '.join(parts)}; {advice + '; ' if advice else ''}or raise the "
+                             "limits: with rotor_ss.work_limits(seconds=..., memory_gb=...): ...")
+    return seconds
+
+
+def _duration(seconds):
+    if seconds < 120:
+        return f"{seconds:.3g} s"
+    if seconds < 7200:
+        return f"{seconds / 60:.3g} min"
+    if seconds < 3e7:
+        return f"{seconds / 3600:.3g} h"
+    return f"{seconds / 3.15e7:.3g} years"
+
+
+def check_eig_work(what, n, count=1, *, complex_values=False, vectors=False, extra_memory=0.0, advice=""):
+    """:func:`check_work` for ``count`` dense eigenvalue problems of size ``n`` (batched).
+
+    About 10 n^3 operations each (25 n^3 with eigenvectors), and the stacked matrices, their copies and the
+    results in memory.
+    """
+    n = float(n)
+    count = float(count)
+    flops = count * (25.0 if vectors else 10.0) * n ** 3 * (4.0 if complex_values else 1.0)
+    item = 16.0 if complex_values else 8.0
+    memory = count * n * n * (item * 2 + (32.0 if vectors else 0.0)) + extra_memory
+    return check_work(what, flops=flops, memory=memory, calls=count, advice=advice)

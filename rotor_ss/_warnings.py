@@ -20,3 +20,9 @@ class AcousticResonanceWarning(RotorSSWarning):
 
 class ConvergenceWarning(RotorSSWarning, RuntimeWarning):
     """A numerical result did not reach its accuracy target (its estimated error is given)."""
+
+
+class UnitWarning(RotorSSWarning):
+    """A legal value that looks like a unit mistake: radians given to a ``*_deg`` parameter, degrees to a
+    radian one, percent to a fraction (a mistuning level of 5 for 5 %), or an elastic axis outside the chord
+    (the message names the unit and the range expected)."""
