@@ -38,7 +38,8 @@ import numpy as np
 
 from ._crossings import scan_crossings
 
-__all__ = ["quadratic_roots", "critical_root", "scan_flutter", "dugundji_matrix"]
+__all__ = ["quadratic_roots", "critical_root", "scan_flutter", "dugundji_matrix", "static_divergence",
+           "static_coefficients"]
 
 
 def quadratic_roots(M, C, K, A):
@@ -190,3 +191,51 @@ def dugundji_matrix(aero, beta, k, axis):
     k = np.asarray(k, dtype=float)
     A = aero.coefficients(k, beta, axis=axis)
     return (2.0 / k**2)[..., None, None] * A
+
+
+#: A root mu of the static problem counts as real (a divergence) when |Im mu| <= REAL_ROOT_RTOL |mu|: the accuracy
+#: of the coefficients at k = 0 (the cascade's solver gives them to about 1e-8).
+REAL_ROOT_RTOL = 1e-6
+
+
+def static_divergence(K, A0):
+    """Static divergence: the speeds u_bar > 0 at which K - u_bar^2 A0 is singular (docs/theory.md (D1)).
+
+    Divergence is the zero-frequency end of the harmonic problem: with p = 0 the lag states vanish and the
+    blade equations reduce to the quasi-steady stiffness K_s - 2 u_bar^2 A(0+, beta). With A0 = 2 A(0+)
+    (in the coordinates of K), K - u^2 A0 = K (I - u^2 K^-1 A0), so its zeros are u^2 = 1 / mu for the
+    real, positive eigenvalues mu of K^-1 A0; past each one an eigenvalue 1 - u^2 mu of the static stiffness
+    (relative to K) turns negative: a static instability sets in.
+
+    Parameters
+    ----------
+    K : ndarray, shape (..., n, n)
+        Real structural stiffness (invertible: every blade has a spring).
+    A0 : ndarray, shape (..., n, n)
+        The quasi-steady aerodynamic stiffness 2 A(0+) (complex for a traveling wave; real in blade space).
+
+    Returns
+    -------
+    u : ndarray, shape (..., n)
+        Divergence speeds, nan where a root mu is not real and positive, sorted (nan last).
+    x : ndarray of complex, shape (..., n, n)
+        The static mode of each (columns), largest component 1.
+    """
+    mu, x = np.linalg.eig(np.linalg.solve(K, A0))
+    real = (np.abs(mu.imag) <= REAL_ROOT_RTOL * np.abs(mu)) & (mu.real > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = np.where(real, 1.0 / np.sqrt(np.where(real, mu.real, 1.0)), np.nan)
+    order = np.argsort(np.where(np.isnan(u), np.inf, u), axis=-1)
+    u = np.take_along_axis(u, order, axis=-1)
+    x = np.take_along_axis(x, order[..., None, :], axis=-1)
+    x = np.swapaxes(_normalize(np.swapaxes(x, -1, -2)), -1, -2)
+    return u, x
+
+
+def static_coefficients(aero, beta, axis):
+    """A(0+, beta) of a model, shape beta.shape + (2, 2), or None (with the reason) when the model gives none at
+    k = 0 (a table that starts above k = 0): then divergence cannot be checked."""
+    try:
+        return np.asarray(aero.coefficients(np.zeros(np.shape(beta)), beta, axis=axis)), ""
+    except ValueError as exc:
+        return None, str(exc)

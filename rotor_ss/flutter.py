@@ -42,7 +42,7 @@ from control import PoleZeroData
 from scipy.linalg import block_diag
 
 from ._crossings import round_off, scan_crossings, track_branches
-from ._determinant import scan_flutter
+from ._determinant import scan_flutter, static_coefficients, static_divergence
 from ._validate import (aero_model, axis_of, check_axis, check_fit, check_rotor, check_u_bar, check_u_bar_range,
                         choice, complex_array, integer, k_grid, positive_scalar, real_array)
 from .model import BladeRowModel, cascade_matrices, traveling_wave_matrices
@@ -136,7 +136,8 @@ class FlutterResult(ReadOnly):
         r (0..N-1) is ``wave_index``.
     direction : str
         "forward" (0 < beta < pi, the direction of rotation), "backward", or
-        "standing" (beta = 0 or pi).
+        "standing" (beta = 0 or pi, and every divergence mode: a static mode
+        does not travel).
     interblade_phase, interblade_phase_deg : float
         The flutter wave's beta in (-pi, pi] (radians; degrees).
     method : str
@@ -177,7 +178,11 @@ class FlutterResult(ReadOnly):
         """A result from the blade motion of a harmonic (neutral) mode: scaled and phased as
         (3-37)-(3-40), with its traveling-wave content (2-3). ``blade_vector`` is (N d,), blades
         interleaved (h_0 / b, alpha_0, h_1 / b, ...)."""
-        x, content = _mode_content(np.asarray(blade_vector), n_dof)
+        blade_vector = np.asarray(blade_vector)
+        if kind == "divergence":          # a static mode is real: the real part of its phase-aligned vector
+            big = blade_vector.ravel()[np.argmax(np.abs(blade_vector))]
+            blade_vector = np.real(blade_vector * np.conj(big) / abs(big)).astype(complex)
+        x, content = _mode_content(blade_vector, n_dof)
         p = complex(eigenvalue)
         gamma = float(abs(p.imag)) if kind != "divergence" else 0.0
         u = float(u_bar)
@@ -213,7 +218,11 @@ class FlutterResult(ReadOnly):
             near = np.round(r)
             return int(near) % self.n_blades if abs(r - near) < 1e-6 else None
         c = self.traveling_wave_content
-        return None if c is None else int(np.argmax(c))
+        if c is None:
+            return None
+        r = int(np.argmax(c))
+        # a static (divergence) mode is real: equal forward and backward content, the index of 0..N/2
+        return min(r, c.size - r) % c.size if self.kind == "divergence" else r
 
     @property
     def nodal_diameter(self):
@@ -223,9 +232,12 @@ class FlutterResult(ReadOnly):
 
     @property
     def direction(self):
-        """"forward" (0 < beta < pi), "backward" or "standing" (beta = 0 or pi) of the flutter wave."""
+        """"forward" (0 < beta < pi), "backward" or "standing" (beta = 0 or pi) of the flutter wave; "standing"
+        for divergence (a static mode does not travel: its forward and backward waves are equal)."""
         beta = self.interblade_phase
-        return None if beta is None else wave_direction(beta)
+        if beta is None:
+            return None
+        return "standing" if self.kind == "divergence" else wave_direction(beta)
 
     @property
     def interblade_phase(self):
@@ -756,8 +768,17 @@ def frequency_domain_flutter(rotor, aero, u_bar_range=(0.0, np.inf), k=None, xto
     the branch is unstable (Im lam > 0, i.e. Im gamma < 0 for exp(i gamma tau))
     on its side of higher u_bar, and the flutter point is the lowest-speed
     onset. A root unstable already at the largest k (the lowest speed) is
-    flagged and named in a RuntimeWarning. Divergence (k = 0) is outside this
-    method.
+    flagged and named in a RuntimeWarning.
+
+    Divergence is the zero-frequency end of the same equations (k -> 0): the
+    quasi-steady stiffness K_s - 2 u_bar^2 E(0+) is singular, a generalized
+    eigenvalue problem for u_bar^2 (docs/theory.md (D1),
+    :func:`rotor_ss._determinant.static_divergence`, E(0+) from the model's k = 0
+    coefficients, at beta = 0 the k -> 0+ limit it returns). The result is the
+    lower of the divergence and the flutter point (``kind`` "divergence" or
+    "flutter"), the same fields as :func:`find_flutter` gives; a model without
+    k = 0 coefficients (a table starting above it) is not checked for divergence
+    (a RuntimeWarning says so).
 
     Parameters
     ----------
@@ -809,9 +830,17 @@ def frequency_domain_flutter(rotor, aero, u_bar_range=(0.0, np.inf), k=None, xto
     u = 1.0 / (cr["k"] * cr["lam"])
     inside = np.flatnonzero((u >= lo) & (u <= hi))
     inside = inside[np.argsort(u[inside])]
-    neutral = tuple({"u_bar": float(u[i]), "k": float(cr["k"][i]), "frequency": float(1.0 / cr["lam"][i]),
-                     "onset": bool(cr["onset"][i]), "branch": int(cr["branch"][i])} for i in inside)
+    neutral = [{"u_bar": float(u[i]), "k": float(cr["k"][i]), "frequency": float(1.0 / cr["lam"][i]),
+                "onset": bool(cr["onset"][i]), "branch": int(cr["branch"][i])} for i in inside]
+    u_div, x_div = _blade_divergence(aero, n, d, axis, Ks)
+    keep = np.flatnonzero((u_div >= lo) & (u_div <= hi))
+    neutral = tuple(sorted(neutral + [{"u_bar": float(u_div[j]), "k": 0.0, "frequency": 0.0, "onset": True,
+                                       "branch": -1} for j in keep], key=lambda p: p["u_bar"]))
     onsets = [i for i in inside if cr["onset"][i]]
+    if keep.size and (not onsets or u_div[keep[0]] < u[onsets[0]]):
+        x = x_div[:, keep[0]]
+        return FlutterResult.from_blade_vector("divergence", u_div[keep[0]], 0j, x, x, d, "frequency-domain",
+                                               (lo, hi), neutral_points=neutral, unstable_at_start=start)
     if not onsets:
         return _empty("unstable" if start else "stable", (lo, hi), "frequency-domain", neutral,
                       unstable_at_start=start)
@@ -819,3 +848,22 @@ def frequency_domain_flutter(rotor, aero, u_bar_range=(0.0, np.inf), k=None, xto
     x = cr["mode"][i]
     return FlutterResult.from_blade_vector("flutter", u[i], 1j / cr["lam"][i], x, x, d, "frequency-domain",
                                            (lo, hi), neutral_points=neutral, unstable_at_start=start)
+
+
+def _blade_divergence(aero, n_blades, n_dof, axis, Ks):
+    """Static divergence of a (tuned or mistuned) rotor in blade space: speeds (sorted, nan where none) and modes.
+
+    K_s - 2 u^2 E(0+) singular, E(0+) = F diag(A(0+, beta_r)) F^-1 (real: A(0, -beta) = conj A(0, beta));
+    docs/theory.md (D1).
+    """
+    beta = traveling_wave_angles(n_blades)
+    A0, reason = static_coefficients(aero, beta, axis)
+    if A0 is None:
+        warnings.warn(f"static divergence not checked: the model gives no coefficients at k = 0 ({reason})",
+                      RuntimeWarning, stacklevel=3)
+        m = n_blades * n_dof
+        return np.full(m, np.nan), np.zeros((m, m), complex)
+    dofs = _dof_entries(n_dof)
+    A0 = A0[..., dofs, :][..., :, dofs]
+    E0 = blade_operator(A0[..., 0, 0], matrix=False) if n_dof == 1 else blade_operator(A0, matrix=True)
+    return static_divergence(Ks, 2.0 * E0.real)

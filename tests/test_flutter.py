@@ -289,7 +289,10 @@ def test_tuned_exact_flutter_per_wave_equals_the_tuned_solution_of_b4():
         A = CASCADE.coefficients(per_wave.k[i], per_wave.beta[i], axis=0.5)[1, 1]
         assert abs(A.imag) < 1e-9
         np.testing.assert_allclose(per_wave.u_bar[i], 1 / np.sqrt(per_wave.k[i]**2 + 2 * A.real / NU), rtol=1e-9)
-    assert all(per_wave.direction[i] == "forward" for i in np.flatnonzero(~np.isnan(per_wave.u_bar)))
+    # every flutter onset travels forward; the one static onset (beta = 0, k = 0: divergence, (D1)) lies far above
+    found = ~np.isnan(per_wave.u_bar)
+    assert all(per_wave.direction[i] == "forward" for i in np.flatnonzero(found & ~per_wave.divergence))
+    assert np.array_equal(np.flatnonzero(per_wave.divergence), [0]) and per_wave.u_bar[0] > 5 * per_wave.u_bar[r]
     np.testing.assert_allclose(exact_flutter("tuned").u_bar, per_wave.u_bar[r], rtol=1e-9)
     # per-wave flutter speeds of the StateSpace model (least-squares fit) agree with the exact ones
     u = np.linspace(1.0, 8.0, 141)

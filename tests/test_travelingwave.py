@@ -133,7 +133,10 @@ def test_no_pure_torsion_flutter_theodorsen_section_7():
     assert np.all(sweep.zeta > 0)
     sol = rs.traveling_wave_flutter(rs.Rotor(1, 86.2, elastic_axis=0.5), rs.IsolatedAirfoil(),
                                     k=np.geomspace(0.05, 3, 40))
-    assert np.isnan(sol.critical.u_bar) and sol.critical.kind == "stable" and not sol.unstable_at_start.any()
+    # no flutter; the one onset is the static divergence of a midchord axis, classically u_D^2 = nu / (1 + 2 a)
+    # (lift 2 pi alpha at the quarter chord, a = 0): u_D = sqrt(86.2)
+    assert sol.critical.kind == "divergence" and sol.divergence.all() and not sol.unstable_at_start.any()
+    assert sol.critical.u_bar == pytest.approx(np.sqrt(86.2), rel=1e-6) and sol.critical.frequency == 0.0
 
 
 # ---------------------------------------------------------------------- Tables 2 and 4
@@ -182,7 +185,7 @@ def test_single_dof_flutter_solves_both_parts_of_eq_4(cascade45):
     assert sol.critical.interblade_phase_deg == pytest.approx(40.0)
     assert sol.nodal_diameter[sol.critical_index] == 1 and sol.critical.nodal_diameter == 1
     assert sol.critical.direction == "forward" and sol.critical.method == "traveling-wave"
-    fl = np.isfinite(sol.u_bar)
+    fl = np.isfinite(sol.u_bar) & ~sol.divergence           # beta = 0 diverges (k = 0) far above, at 13.3
     # three forward waves flutter within V/(omega b) <= 10 (beta = 160 deg follows at about 12.3)
     assert list(np.round(np.rad2deg(sol.beta[fl]))) == [40.0, 80.0, 120.0]
     m_a = to_dugundji(cascade45.coefficients(sol.k[fl], sol.beta[fl], axis=0.5), sol.k[fl])[3]
@@ -341,7 +344,9 @@ def test_bending_torsion_flutter_theodorsen_section_8():
     assert sol.frequency == pytest.approx(ref[1], rel=1e-7)
     # the same blade in pure torsion does not flutter with Theodorsen
     tors = rs.traveling_wave_flutter(blade, iso, [0.0], dofs="alpha", k=np.geomspace(0.05, 3, 60))
-    assert np.isnan(tors.critical.u_bar)
+    # (no flutter: its only onset is the static divergence u_D^2 = nu / (1 + 2 a), nu = mu r_alpha^2)
+    assert tors.critical.kind == "divergence"
+    assert tors.critical.u_bar == pytest.approx(np.sqrt(mu * r2 / (1 + 2 * a)), rel=1e-6)
 
 
 def test_bending_torsion_determinant_both_parts_zero_every_beta(cascade45):

@@ -23,7 +23,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._determinant import dugundji_matrix, scan_flutter
+import warnings
+
+from .._determinant import dugundji_matrix, scan_flutter, static_coefficients, static_divergence
 from .._frozen import ReadOnly
 from .._validate import (aero_model, axis_of, check_u_bar_range, interblade_phases, k_grid, positive_scalar,
                          real_array)
@@ -92,7 +94,21 @@ def traveling_wave_flutter(rotor, aero, beta=None, *, dofs=None, k=None, u_bar_r
     return build_points(scan, beta, grid, coordinate_names=names, dof_names=rotor.dof_names,
                         blade_map=selection(rotor, keep), n_blades=rotor.n_blades, method="traveling-wave",
                         parameters={"aero": repr(aero), "rotor": repr(rotor), "axis": axis, "dofs": names},
-                        u_bar_range=(lo, hi))
+                        u_bar_range=(lo, hi), static=_wave_divergence(aero, beta, axis, entries, K[0, 0]))
+
+
+def _wave_divergence(aero, beta, axis, entries, K):
+    """Lowest static divergence speed of every traveling wave (nan where none) and its mode: K - 2 u^2 A(0+, beta)
+    singular (docs/theory.md (D1)); a wave whose A(0+, beta) is complex (a staggered row, beta not 0 or pi) has
+    none. None when the model gives no k = 0 coefficients (a RuntimeWarning says so)."""
+    A0, reason = static_coefficients(aero, beta, axis)
+    if A0 is None:
+        warnings.warn(f"static divergence not checked: the model gives no coefficients at k = 0 ({reason})",
+                      RuntimeWarning, stacklevel=3)
+        return None
+    A0 = A0[..., entries, :][..., :, entries]
+    u, x = static_divergence(np.broadcast_to(K, A0.shape), 2.0 * A0)
+    return u[:, 0], x[:, :, 0]
 
 
 def _bending_torsion(rotor, what):

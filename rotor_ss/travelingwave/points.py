@@ -71,6 +71,10 @@ class FlutterPoints(ReadOnly):
     u_bar_range : tuple
     parameters : dict
         The inputs that produced the result.
+    divergence : ndarray of bool (n_beta,) or None
+        True where the angle's lowest onset is a static divergence (k = 0, frequency 0: the quasi-steady
+        stiffness K - 2 u_bar^2 A(0+, beta) is singular, docs/theory.md (D1)) rather than flutter; None
+        when divergence was not checked.
     """
 
     beta: np.ndarray
@@ -90,6 +94,7 @@ class FlutterPoints(ReadOnly):
     method: str = "traveling-wave"
     u_bar_range: tuple = (0.0, np.inf)
     parameters: dict = field(default_factory=dict)
+    divergence: np.ndarray | None = None
 
     # ------------------------------------------------------------------ per angle
     @property
@@ -156,8 +161,9 @@ class FlutterPoints(ReadOnly):
                                  traveling_wave_content=None, standing_wave_content=None, coordinate_names=None,
                                  method=self.method, u_bar_range=tuple(self.u_bar_range), neutral_points=neutral,
                                  unstable_at_start=start)
+        kind = "divergence" if self.divergence is not None and self.divergence[i] else "flutter"
         return FlutterResult.from_blade_vector(
-            "flutter", self.u_bar[i], 1j * self.frequency[i], self.mode[i], self.blade_vector(i), len(self.dof_names),
+            kind, self.u_bar[i], 1j * self.frequency[i], self.mode[i], self.blade_vector(i), len(self.dof_names),
             self.method, self.u_bar_range, coordinate_names=self.coordinate_names, neutral_points=neutral,
             unstable_at_start=start, beta=self.beta[i])
 
@@ -182,11 +188,13 @@ def _wave_name(beta, n_blades):
 
 
 def build_points(scan, beta, k, x=0, *, coordinate_names, dof_names, blade_map, n_blades, method, parameters,
-                 u_bar_range=(0.0, np.inf), stacklevel=3):
+                 u_bar_range=(0.0, np.inf), stacklevel=3, static=None):
     """:class:`FlutterPoints` of case row ``x`` of a :func:`rotor_ss._determinant.scan_flutter` result.
 
     Warns (RuntimeWarning) for every angle unstable at the lowest speed of the scan, naming the wave, the
-    speed and the damping.
+    speed and the damping. ``static`` = (u, mode): the lowest static divergence speed of every angle (nan
+    where none) and its mode (:func:`rotor_ss._determinant.static_divergence`); an angle's onset is the lower
+    of its divergence and its flutter.
     """
     cr = scan["crossings"]
     sel = cr["x"] == x
@@ -217,8 +225,21 @@ def build_points(scan, beta, k, x=0, *, coordinate_names, dof_names, blade_map, 
         damping = -lam_c.imag / lam_c.real
         grid_u = 1.0 / (k[None, :] * lam_c.real)
     crossings = {"beta_index": ib, "k": kk, "u_bar": speed, "frequency": 1.0 / lam, "onset": onset}
+    divergence = None
+    if static is not None:
+        u_s, x_s = static
+        divergence = (u_s >= lo) & (u_s <= hi) & ~(u_s >= v)            # nan flutter speed: divergence wins
+        v, fr, kf = np.where(divergence, u_s, v), np.where(divergence, 0.0, fr), np.where(divergence, 0.0, kf)
+        md = np.where(divergence[:, None], x_s, md)
+        found = np.flatnonzero((u_s >= lo) & (u_s <= hi))
+        crossings = {"beta_index": np.concatenate([ib, found]), "k": np.concatenate([kk, np.zeros(found.size)]),
+                     "u_bar": np.concatenate([speed, u_s[found]]),
+                     "frequency": np.concatenate([1.0 / lam, np.zeros(found.size)]),
+                     "onset": np.concatenate([onset, np.ones(found.size, dtype=bool)])}
+        order = np.argsort(crossings["u_bar"], kind="stable")
+        crossings = {key: value[order] for key, value in crossings.items()}
     return FlutterPoints(beta=np.asarray(beta, dtype=float), u_bar=v, k=kf, frequency=fr, mode=md,
                          unstable_at_start=start, crossings=crossings, k_grid=np.asarray(k, dtype=float),
                          damping=damping, grid_u_bar=grid_u, coordinate_names=tuple(coordinate_names),
                          dof_names=tuple(dof_names), blade_map=blade_map, n_blades=n_blades, method=method,
-                         u_bar_range=(float(lo), float(hi)), parameters=dict(parameters))
+                         u_bar_range=(float(lo), float(hi)), parameters=dict(parameters), divergence=divergence)
