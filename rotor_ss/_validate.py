@@ -73,8 +73,11 @@ def _has_bool(value, depth=0, budget=None):
 def _show(value, limit=6):
     """Short text of a value for an error message."""
     arr = np.asarray(value)
-    if arr.ndim == 0 or arr.size <= limit:
-        return repr(value) if arr.ndim == 0 else np.array2string(arr, precision=6)
+    if arr.ndim == 0:
+        item = arr.item() if isinstance(value, (np.ndarray, np.generic)) else value
+        return f"{item:.6g}" if isinstance(item, float) else repr(item)
+    if arr.size <= limit:
+        return np.array2string(arr, precision=6)
     return f"array of shape {arr.shape}"
 
 
@@ -156,6 +159,8 @@ def _unit_of_name(name):
 
 #: Largest |value| of a ``*_deg`` parameter that still looks like radians (pi / 2 and a little).
 _RADIAN_LOOKING = 1.6
+#: ... and at least this large (a stagger of 1e-40 is zero in either unit).
+_RADIAN_LOOKING_MIN = 0.01
 #: A mistuning level (a standard deviation or largest deviation of the blade frequencies, a fraction of the
 #: mean) above this looks like percent.
 _PERCENT_LOOKING = 0.5
@@ -171,7 +176,7 @@ def check_unit(name, value, unit, *, level=None):
     value : array_like
         Its (already validated) values.
     unit : {"deg", "rad", "fraction"}
-        * "deg": a parameter in degrees whose nonzero values all lie within +-1.6 (below pi / 2 and a
+        * "deg": a parameter in degrees whose values all lie within +-1.6, the largest at least 0.01 in size (below pi / 2 and a
           little) looks like radians (stagger 0.785 for 45 deg).
         * "rad": an angle in radians whose values are all whole numbers and some beyond 2 pi looks like
           degrees (beta = 36 for 36 deg).
@@ -187,7 +192,7 @@ def check_unit(name, value, unit, *, level=None):
         return
     big = float(np.abs(fin).max())
     if unit == "deg":
-        if 0.0 < big <= _RADIAN_LOOKING:
+        if _RADIAN_LOOKING_MIN <= big <= _RADIAN_LOOKING:
             warnings.warn(f"{name} = {_show(value)} is in degrees but looks like radians ({_show(value)} rad = "
                           f"{_show(np.rad2deg(value))} deg); give degrees (numpy.rad2deg)", UnitWarning,
                           stacklevel=user_stacklevel())
@@ -239,11 +244,11 @@ def integer(name, value, *, minimum=None, maximum=None):
         shown = repr(value) if not isinstance(value, numbers.Integral) or abs(value) < 10**30 else "a huge integer"
         raise TypeError(f"{name} must be an integer; got {shown} of type {type(value).__name__}")
     value = int(value)
-    if (minimum is not None and value < minimum) or (maximum is not None and value > maximum):
+    low = minimum is not None and value < minimum
+    if low or (maximum is not None and value > maximum):
+        bounds = f">= {minimum}" if low else f"<= {maximum}"
         if minimum is not None and maximum is not None:
-            bounds = f"in {minimum}..{maximum}"
-        else:
-            bounds = f">= {minimum}" if minimum is not None else f"<= {maximum}"
+            bounds += f" (allowed {minimum}..{maximum})"
         shown = str(value) if abs(value) < 10**30 else f"about {float(value):.3g}"
         raise ValueError(f"{name} must be an integer {bounds}; got {shown}")
     return value
@@ -372,6 +377,8 @@ def aero_model(aero, name="aero"):
 
 #: The reduced-frequency grid of the traveling-wave flutter scans when none is given.
 DEFAULT_K = np.geomspace(0.02, 3.0, 100)
+#: Most points of a scan grid (k, or n_scan speeds): the crossings are refined between grid points.
+MAX_GRID_POINTS = 100_000
 
 
 def k_grid(k, name="k"):
@@ -381,6 +388,10 @@ def k_grid(k, name="k"):
     k = real_array(name, k, minimum=0.0, strict=True, ndim=1,
                    allowed="a 1-d grid of finite reduced frequencies omega b / V > 0")
     k = np.unique(k)
+    if k.size > MAX_GRID_POINTS:
+        raise WorkLimitError(f"{name} holds {k.size} reduced frequencies, more than {MAX_GRID_POINTS} (each is a "
+                             "coefficient evaluation and an eigenvalue problem per wave); the crossings are refined "
+                             "between grid points, so a grid of about 100 points is enough")
     if k.size < 2:
         raise ValueError(f"{name} must hold at least two distinct reduced frequencies to bracket a flutter "
                          f"point; got {k!r}")

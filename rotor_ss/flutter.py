@@ -44,7 +44,7 @@ from scipy.linalg import block_diag
 from ._crossings import round_off, scan_crossings, track_branches
 from ._determinant import scan_flutter, static_coefficients, static_divergence
 from ._validate import (aero_model, axis_of, check_axis, check_fit, check_rotor, check_u_bar, check_u_bar_range,
-                        choice, complex_array, integer, k_grid, positive_scalar, real_array)
+                        choice, complex_array, integer, k_grid, MAX_GRID_POINTS, positive_scalar, real_array)
 from .model import BladeRowModel, cascade_matrices, traveling_wave_matrices
 from .multiblade import blade_operator, signed_beta, traveling_wave_angles, traveling_wave_basis, wave_direction
 from .transient import TransientAero
@@ -551,7 +551,7 @@ def find_flutter(rotor, fit, u_bar_range=(0.0, 10.0), n_scan=41, xtol=1e-10, war
     check_rotor(rotor)
     check_fit(fit)
     lo, hi = check_u_bar_range(u_bar_range)
-    n_scan = integer("n_scan", n_scan, minimum=3)
+    n_scan = integer("n_scan", n_scan, minimum=3, maximum=MAX_GRID_POINTS)
     xtol = positive_scalar("xtol", xtol)
     cm = cascade_matrices(rotor, fit)
     start = max(lo, 1e-3 * hi)

@@ -44,7 +44,7 @@ import control
 import numpy as np
 
 from ._frozen import ReadOnly
-from ._validate import check_fit, check_omega_0, check_rotor, check_u_bar, choice, integer
+from ._validate import (check_fit, check_omega_0, check_rotor, check_u_bar, check_work, choice, integer, text)
 from .multiblade import StandingWaveBasis, engine_order_matrix
 from .rotor import Rotor
 
@@ -71,6 +71,27 @@ def _dot(name):
 def _check_inputs(rotor, fit):
     check_rotor(rotor)
     check_fit(fit)
+
+
+def state_count(rotor, fit):
+    """The state dimension 2 N d + n_y of the rotor's blade-row model (at most, all lags active)."""
+    n_q = rotor.n_blades * rotor.n_dof
+    return 2 * n_q + fit.n_lag * n_q
+
+
+def _check_model_size(rotor, fit):
+    """Refuse a blade-row model whose matrices would not fit the memory limit (WorkLimitError)."""
+    n_q = rotor.n_blades * rotor.n_dof
+    n_x = state_count(rotor, fit)
+    check_work(f"the blade-row model of {rotor.n_blades} blades ({n_x} states)",
+               memory=8.0 * (8 * n_q ** 2 + n_x ** 2), flops=4.0 * rotor.n_blades ** 3 * rotor.n_dof ** 3,
+               advice="a tuned rotor's nodal diameters decouple: use nodal_diameter_ss, nodal_diameter_eigenvalues "
+                      "or traveling_wave_flutter (per wave)")
+
+
+def default_name(base, name):
+    """The system name: the caller's, or a descriptive default (python-control would say 'sys[3]')."""
+    return base if name is None else text("name", name)
 
 
 def _first_order(M, C, K, G, H, L):
@@ -178,6 +199,12 @@ class BladeRowModel:
         H : ndarray S + (n_y, n_y)
         """
         u = check_u_bar(u_bar)[..., None, None]
+        n_x = self.n_states
+        count = float(np.prod(np.broadcast_shapes(u.shape[:-2], np.shape(structure[0])[:-2]) if structure is not None
+                              else u.shape[:-2]))
+        check_work(f"{count:.0f} state matrices of {n_x} states", memory=count * 8.0 * (3 * n_x ** 2),
+                   flops=count * 2.0 * self.n_coordinates ** 3, calls=count,
+                   advice="ask for fewer u_bar values at once")
         Ms, Cs, Ks = self.structural if structure is None else (np.asarray(x, dtype=float) for x in structure)
         Ma, Ca, Ka, Ga = self.aerodynamic
         return (Ms + Ma, Cs + u * Ca, Ks + u**2 * Ka, u**2 * Ga, u * np.diag(self.lag_roots))
@@ -249,7 +276,13 @@ class BladeRowModel:
         C : ndarray (n_out, n_states)
         names : list of str
         """
-        kinds = [outputs] if isinstance(outputs, str) else list(outputs)
+        if isinstance(outputs, str):
+            kinds = [outputs]
+        elif isinstance(outputs, (list, tuple)) and all(isinstance(k, str) for k in outputs):
+            kinds = list(outputs)
+        else:
+            raise TypeError("outputs must be one of " + ", ".join(repr(k) for k in _OUTPUT_KINDS)
+                            + f" or a list of them; got {outputs!r}")
         if not kinds:
             raise ValueError("outputs must name at least one of " + ", ".join(repr(k) for k in _OUTPUT_KINDS))
         n, nx = self.n_coordinates, self.n_states
@@ -279,8 +312,10 @@ class BladeRowModel:
         """The model at one reduced velocity as a ``control.StateSpace`` (see :func:`cascade_ss`).
 
         ``structure`` (see :meth:`second_order`) replaces the structural matrices by those of one
-        other rotor in the same coordinates (leading shape () or (1,)).
+        other rotor in the same coordinates (leading shape () or (1,)). ``name`` defaults to
+        "blade_row" ("blade_row_eo<n>" with ``engine_order``).
         """
+        name = default_name("blade_row" if engine_order is None else f"blade_row_eo{engine_order}", name)
         u = check_u_bar(u_bar)
         if u.ndim != 0:
             raise ValueError(f"u_bar must be a scalar for a StateSpace model; got shape {u.shape} "
@@ -304,8 +339,7 @@ class BladeRowModel:
             inputs += ["eo_cos", "eo_sin"]
         C, outnames = self.output_matrix(outputs)
         D = np.zeros((C.shape[0], B.shape[1]))
-        kwargs = {} if name is None else {"name": name}
-        return control.ss(A, B, C, D, states=list(self.state_names), inputs=inputs, outputs=outnames, **kwargs)
+        return control.ss(A, B, C, D, states=list(self.state_names), inputs=inputs, outputs=outnames, name=name)
 
 
 @dataclass(frozen=True, eq=False)
@@ -530,6 +564,7 @@ def cascade_matrices(rotor, fit, nodal_diameters=None):
     CascadeMatrices
     """
     _check_inputs(rotor, fit)
+    _check_model_size(rotor, fit)
     if nodal_diameters is not None and not rotor.is_tuned:
         raise ValueError("nodal_diameters: a mistuned rotor couples all nodal diameters (3-29); "
                          "per-nodal-diameter models need a tuned rotor")
@@ -623,9 +658,15 @@ def batch_state_matrices(rotors, fit, u_bar, omega_0=None):
     >>> A, cm = batch_state_matrices(rotors, fit, 3.0)          # doctest: +SKIP
     >>> p = numpy.linalg.eigvals(A)                              # doctest: +SKIP
     """
+    if isinstance(rotors, Rotor):
+        rotors = [rotors]
+    if not isinstance(rotors, (list, tuple)):
+        raise TypeError(f"rotors must be a list of rotor_ss.Rotor objects; got {type(rotors).__name__}")
     rotors = list(rotors)
     if not rotors:
         raise ValueError("rotors must hold at least one Rotor")
+    for i, rotor in enumerate(rotors):
+        check_rotor(rotor, f"rotors[{i}]")
     _check_inputs(rotors[0], fit)
     cm = cascade_matrices(rotors[0], fit)
     structure = cm.structure_of(rotors)
@@ -665,16 +706,31 @@ def cascade_ss(rotor, fit, u_bar, outputs="blade", omega_0=None, engine_order=No
         rates are d/dt). Default: nondimensional time tau = omega_0 t.
     engine_order : int, optional
         Add two inputs 'eo_cos', 'eo_sin', the coefficients of cos n theta_j and
-        sin n theta_j of an engine-order moment pattern, m* = T (eo_cos, eo_sin)
-        (thesis (4-6), (4-7)).
+        sin n theta_j of an engine-order moment pattern, m_j* = eo_cos(t) cos n theta_j
+        + eo_sin(t) sin n theta_j, theta_j = 2 pi j / N (thesis (4-6), (4-7)). Phase
+        convention: a forcing of complex amplitude f_bar = f_cn + i f_sn (4-8) at the
+        excitation frequency omega drives them with eo_cos(t) = Re[f_bar e^{i omega t}],
+        eo_sin(t) = Re[-i f_bar e^{i omega t}] (:func:`~rotor_ss.engine_order_signal` gives
+        these signals, :func:`~rotor_ss.engine_order_amplitudes` their complex amplitudes
+        (f_bar, -i f_bar) for a frequency response); with f_bar = 1 blade j feels
+        cos(omega t - n theta_j), a backward traveling wave (beta = -2 pi n / N).
     name : str, optional
-        System name.
+        System name (default "blade_row", or "blade_row_eo<n>" with ``engine_order``).
 
     Returns
     -------
     control.StateSpace
         Inputs 'm[j]' = m_j^D / (pi rho b^4 omega_0^2) (3-11) (and 'f[j]' =
         l_j^D / (pi rho b^3 omega_0^2) for bending-torsion blades).
+
+    Notes
+    -----
+    Signal names survive ``control.interconnect`` (connect by name, e.g.
+    ``control.interconnect([sys, disk], inputs=[...], outputs=[...])``, as
+    :func:`~rotor_ss.blades_on_disk` does), but ``control.feedback``, ``control.minreal``,
+    ``control.append`` and the ``*``/``+`` operators return systems with generic names
+    ('u[0]', 'y[0]', 'x[0]'); to keep the names, build the connection with
+    ``control.interconnect`` (or ``control.summing_junction`` plus ``interconnect``).
 
     Examples
     --------
@@ -701,13 +757,15 @@ def nodal_diameter_ss(rotor, fit, u_bar, r, outputs="modal", omega_0=None, name=
     outputs : str or sequence of str
         Default "modal" (q_c[r], q_s[r]); "blade" gives the blade motion of this
         mode alone. Inputs are the blade loads 'm[j]' (projected by P_r^T, (3-15)).
+    name : str, optional
+        System name (default "blade_row_nd<r>").
 
     Other parameters as :func:`cascade_ss`.
     """
     _check_inputs(rotor, fit)
     r = integer("r", r, minimum=0, maximum=rotor.n_blades // 2)
     cm = cascade_matrices(rotor, fit, nodal_diameters=[r])
-    return cm.state_space(u_bar, outputs=outputs, omega_0=omega_0, name=name)
+    return cm.state_space(u_bar, outputs=outputs, omega_0=omega_0, name=default_name(f"blade_row_nd{r}", name))
 
 
 def traveling_wave_matrices(rotor, fit, u_bar, r, direction=1):

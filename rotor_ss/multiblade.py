@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._frozen import freeze
-from ._validate import integer, real_array
+from ._validate import check_beta, check_work, complex_array, flag, integer, real_array
 
 __all__ = [
     "wrap_beta",
@@ -55,13 +55,19 @@ __all__ = [
 TWO_PI = 2.0 * np.pi
 
 
-def _n_blades(n_blades):
-    return integer("n_blades", n_blades, minimum=1)
+def _n_blades(n_blades, bytes_per=8.0, square=False):
+    """N >= 1, refused when the arrays of the call (``bytes_per`` per blade, or per pair of blades when
+    ``square``) would not fit the memory limit (:func:`rotor_ss.work_limits`)."""
+    n = integer("n_blades", n_blades, minimum=1)
+    size = float(n) ** 2 if square else float(n)
+    check_work(f"an {n} x {n} blade-row matrix" if square else f"{n} blade angles", memory=bytes_per * size,
+               advice="no blade row has that many blades")
+    return n
 
 
 def wrap_beta(beta):
     """Reduce phase angles to [0, 2 pi)."""
-    out = np.mod(np.asarray(beta, dtype=float), TWO_PI)
+    out = np.mod(check_beta(beta), TWO_PI)
     return np.where(np.isclose(out, TWO_PI, rtol=0, atol=1e-12), 0.0, out)
 
 
@@ -72,9 +78,7 @@ def phase_angles(beta):
     -------
     ndarray, shape (n,)
     """
-    beta = real_array("beta", beta, ndim=(0, 1),
-                      allowed="finite interblade phase angles in radians, a 1-d array")
-    beta = np.atleast_1d(beta)
+    beta = np.atleast_1d(check_beta(beta, ndim=(0, 1)))
     if beta.size == 0:
         raise ValueError("beta must hold at least one interblade phase angle (radians); got an empty array")
     return wrap_beta(beta)
@@ -106,7 +110,7 @@ def signed_beta(beta):
     The vocabulary of every result: ``interblade_phase`` is this angle; 0 < beta < pi is a forward
     wave (in the direction of rotation), -pi < beta < 0 a backward one (thesis, after (2-1)).
     """
-    w = wrap_beta(real_array("beta", beta, allowed="finite interblade phase angles (radians)"))
+    w = wrap_beta(beta)
     out = np.where(w > np.pi + 1e-12, w - TWO_PI, w)
     return float(out) if np.ndim(out) == 0 else out
 
@@ -130,7 +134,7 @@ def wave_index(beta, n_blades):
         If an angle is not a multiple of 2 pi / N (within 1e-6).
     """
     n = _n_blades(n_blades)
-    b = real_array("beta", beta, allowed="finite interblade phase angles (radians)")
+    b = check_beta(beta)
     r, whole = _index(b, n)
     if not np.all(whole):
         raise ValueError(f"beta must be multiples of 2 pi / N = {TWO_PI / n:.6g} rad (N = {n}) to be a wave of the "
@@ -219,7 +223,7 @@ def standing_wave_basis(n_blades):
     -------
     ndarray, shape (N, N)
     """
-    n = _n_blades(n_blades)
+    n = _n_blades(n_blades, bytes_per=24.0, square=True)
     j = np.arange(n)[:, None]
     cols = _columns(n)
     r = np.array([c[0] for c in cols])[None, :]
@@ -234,7 +238,11 @@ def standing_wave_basis(n_blades):
 def standing_wave_norms(n_blades):
     """Diagonal of D = P^T P, thesis (3-30), (3-31): N for r = 0 and r = N/2, N/2 otherwise."""
     n = _n_blades(n_blades)
-    return np.array([float(n) if r == 0 or 2 * r == n else n / 2.0 for r, _ in _columns(n)])
+    norms = np.full(n, n / 2.0)
+    norms[0] = n
+    if n % 2 == 0 and n > 1:
+        norms[-1] = n
+    return norms
 
 
 def traveling_wave_basis(n_blades):
@@ -242,7 +250,7 @@ def traveling_wave_basis(n_blades):
 
     F is N times unitary: F^-1 = F^H / N.
     """
-    n = _n_blades(n_blades)
+    n = _n_blades(n_blades, bytes_per=32.0, square=True)
     j = np.arange(n)
     return np.exp(1j * TWO_PI * np.outer(j, j) / n)
 
@@ -268,10 +276,16 @@ def blade_operator(coefficients, matrix=None):
         Blade-space operator; for d > 1 the blade vector is ordered blade by
         blade, [x_0 (d values), x_1, ...].
     """
-    A = np.asarray(coefficients, dtype=complex)
+    A = complex_array("coefficients", coefficients)
     if matrix is None:
         matrix = A.ndim >= 3 and A.shape[-1] == A.shape[-2]
+    matrix = flag("matrix", matrix)
+    if A.ndim < (3 if matrix else 1) or (matrix and A.shape[-1] != A.shape[-2]):
+        raise ValueError(f"coefficients must have shape (..., N) (one degree of freedom) or (..., N, d, d) with "
+                         f"matrix=True; got shape {A.shape}")
     n = A.shape[-3] if matrix else A.shape[-1]
+    if n == 0:
+        raise ValueError("coefficients must hold one coefficient per traveling wave, N >= 1; got none")
     F = traveling_wave_basis(n)
     Fi = F.conj().T / n
     if not matrix:
@@ -287,7 +301,7 @@ def ring_laplacian(n_blades):
     nodal diameter r. Zero for N = 1; for N = 2 the two neighbours are the same
     blade, [[2, -2], [-2, 2]] (a spring on either side).
     """
-    n_blades = _n_blades(n_blades)
+    n_blades = _n_blades(n_blades, bytes_per=32.0, square=True)
     S = np.roll(np.eye(n_blades), 1, axis=0)
     return 2.0 * np.eye(n_blades) - S - S.T
 
@@ -322,7 +336,7 @@ class StandingWaveBasis:
     kind: tuple = field(init=False)
 
     def __post_init__(self):
-        n = _n_blades(self.n_blades)
+        n = _n_blades(self.n_blades, bytes_per=40.0, square=True)
         cols = _columns(n)
         P = standing_wave_basis(n)
         norms = standing_wave_norms(n)
@@ -407,7 +421,10 @@ def engine_order_table(n_blades, max_order):
     """
     n = _n_blades(n_blades)
     top = integer("max_order", max_order, minimum=0)
-    table = {r: [] for r in range(n // 2 + 1)}
-    for order in range(top + 1):
-        table[aliased_nodal_diameter(n, order)[0]].append(order)
-    return table
+    check_work(f"engine_order_table({n}, {top}), a table of {top + 1} engine orders",
+               memory=40.0 * (top + 1) + 8.0 * (n // 2 + 1),
+               advice="list fewer orders (aliased_nodal_diameter(N, n) answers one order)")
+    orders = np.arange(top + 1)
+    m = orders % n
+    r = np.minimum(m, n - m)                        # (4-12): the nodal diameter of each order
+    return {int(nd): orders[r == nd].tolist() for nd in range(n // 2 + 1)}

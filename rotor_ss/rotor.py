@@ -38,7 +38,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._frozen import freeze
-from ._validate import check_axis, choice, integer, positive_scalar, real_array
+from ._validate import check_axis, check_unit, check_work, choice, flag, integer, real_array
+from ._validate import seed as check_seed
 
 __all__ = [
     "Rotor",
@@ -52,7 +53,43 @@ _BLADE_FIELDS = ("inertia_ratio", "frequency_ratio", "damping_ratio", "mass_rati
                  "bending_frequency_ratio", "bending_damping_ratio")
 
 
+#: Ranges of the per-blade data. Blade rows have inertia and mass ratios of about 1 (in water) to 1e5 and blade
+#: frequencies near the reference omega_0 (the mean blade frequency, (3-23)); far outside these ranges the
+#: products in (3-29) overflow or lose every digit, so such values are refused as mistakes.
+RATIO_RANGE = (1e-12, 1e12)
+FREQUENCY_RANGE = (1e-3, 1e3)
+MAX_DAMPING_RATIO = 10.0
+#: Largest |x_alpha| (c.g. offset in semichords); the positive definite mass matrix bounds it by r_alpha anyway.
+MAX_UNBALANCE = 1e6
+
+_ALLOWED = {
+    "inertia_ratio": f"finite and within {RATIO_RANGE[0]:g}..{RATIO_RANGE[1]:g} (nu = I_alpha / (pi rho b^4))",
+    "mass_ratio": f"finite and within {RATIO_RANGE[0]:g}..{RATIO_RANGE[1]:g} (mu = m / (pi rho b^2))",
+    "frequency_ratio": (f"finite and within {FREQUENCY_RANGE[0]:g}..{FREQUENCY_RANGE[1]:g} (gamma = omega_alpha / "
+                        "omega_0, near 1: omega_0 is the mean blade frequency, (3-23))"),
+    "bending_frequency_ratio": (f"finite and within {FREQUENCY_RANGE[0]:g}..{FREQUENCY_RANGE[1]:g} "
+                                "(omega_h / omega_alpha)"),
+    "damping_ratio": f"finite and within 0..{MAX_DAMPING_RATIO:g} (structural damping ratio; 1 is critical)",
+    "bending_damping_ratio": f"finite and within 0..{MAX_DAMPING_RATIO:g} (structural damping ratio; 1 is critical)",
+    "static_unbalance": f"finite, |x_alpha| <= {MAX_UNBALANCE:g} (c.g. aft of the elastic axis, semichords)",
+    "radius_of_gyration": "finite and > 0 (r_alpha about the elastic axis, semichords)",
+}
+_BOUNDS = {
+    "inertia_ratio": dict(minimum=RATIO_RANGE[0], maximum=RATIO_RANGE[1]),
+    "mass_ratio": dict(minimum=RATIO_RANGE[0], maximum=RATIO_RANGE[1]),
+    "frequency_ratio": dict(minimum=FREQUENCY_RANGE[0], maximum=FREQUENCY_RANGE[1]),
+    "bending_frequency_ratio": dict(minimum=FREQUENCY_RANGE[0], maximum=FREQUENCY_RANGE[1]),
+    "damping_ratio": dict(minimum=0.0, maximum=MAX_DAMPING_RATIO),
+    "bending_damping_ratio": dict(minimum=0.0, maximum=MAX_DAMPING_RATIO),
+    "static_unbalance": dict(minimum=-MAX_UNBALANCE, maximum=MAX_UNBALANCE),
+    "radius_of_gyration": dict(minimum=0.0, strict=True),
+}
+
+
 def _per_blade(name, value, n, **bounds):
+    """One value per blade (a scalar broadcasts), checked against the range of the field ``name``."""
+    key = name.split("[")[0]
+    bounds = {**_BOUNDS.get(key, {}), "allowed": _ALLOWED.get(key), **bounds}
     arr = real_array(name, value, ndim=(0, 1), **bounds)
     if arr.ndim == 0:
         return np.full(n, float(arr))
@@ -127,16 +164,13 @@ class Rotor:
         freeze(self)                          # the arrays of a frozen rotor are read-only
 
     def _check_fields(self):
-        n = integer("n_blades", self.n_blades, minimum=1)
+        n = _n_blades(self.n_blades)
         object.__setattr__(self, "n_blades", n)
         put = lambda name, arr: object.__setattr__(self, name, arr)  # noqa: E731
         put("elastic_axis", None if self.elastic_axis is None else check_axis(self.elastic_axis))
-        put("inertia_ratio", _per_blade("inertia_ratio", self.inertia_ratio, n, minimum=0.0, strict=True,
-                                        allowed="finite and > 0 (nu = I_alpha / (pi rho b^4))"))
-        put("frequency_ratio", _per_blade("frequency_ratio", self.frequency_ratio, n, minimum=0.0, strict=True,
-                                          allowed="finite and > 0 (gamma = omega_alpha / omega_0)"))
-        put("damping_ratio", _per_blade("damping_ratio", self.damping_ratio, n, minimum=0.0,
-                                        allowed="finite and >= 0 (structural damping ratio)"))
+        put("inertia_ratio", _per_blade("inertia_ratio", self.inertia_ratio, n))
+        put("frequency_ratio", _per_blade("frequency_ratio", self.frequency_ratio, n))
+        put("damping_ratio", _per_blade("damping_ratio", self.damping_ratio, n))
         if self.mass_ratio is None:
             if self.bending_frequency_ratio is not None:
                 raise ValueError("bending_frequency_ratio given without mass_ratio: bending-torsion blades need "
@@ -145,24 +179,18 @@ class Rotor:
             if np.any(self.static_unbalance != 0):
                 raise ValueError("static_unbalance given without mass_ratio: a torsion-only rotor has no "
                                  "bending degree of freedom")
-            put("bending_damping_ratio", _per_blade("bending_damping_ratio", self.bending_damping_ratio, n,
-                                                    minimum=0.0))
+            put("bending_damping_ratio", _per_blade("bending_damping_ratio", self.bending_damping_ratio, n))
             if np.any(self.bending_damping_ratio != 0):
                 raise ValueError("bending_damping_ratio given without mass_ratio: a torsion-only rotor has no "
                                  "bending degree of freedom")
             return
-        put("mass_ratio", _per_blade("mass_ratio", self.mass_ratio, n, minimum=0.0, strict=True,
-                                     allowed="finite and > 0 (mu = m / (pi rho b^2))"))
-        put("static_unbalance", _per_blade("static_unbalance", self.static_unbalance, n,
-                                           allowed="finite (x_alpha, c.g. aft of the elastic axis, semichords)"))
+        put("mass_ratio", _per_blade("mass_ratio", self.mass_ratio, n))
+        put("static_unbalance", _per_blade("static_unbalance", self.static_unbalance, n))
         if self.bending_frequency_ratio is None:
             raise ValueError("bending-torsion blades (mass_ratio given) need bending_frequency_ratio "
                              "omega_h / omega_alpha")
-        put("bending_frequency_ratio", _per_blade("bending_frequency_ratio", self.bending_frequency_ratio, n,
-                                                  minimum=0.0, strict=True,
-                                                  allowed="finite and > 0 (omega_h / omega_alpha)"))
-        put("bending_damping_ratio", _per_blade("bending_damping_ratio", self.bending_damping_ratio, n,
-                                                minimum=0.0, allowed="finite and >= 0"))
+        put("bending_frequency_ratio", _per_blade("bending_frequency_ratio", self.bending_frequency_ratio, n))
+        put("bending_damping_ratio", _per_blade("bending_damping_ratio", self.bending_damping_ratio, n))
         r2 = self.inertia_ratio / self.mass_ratio
         bad = r2 <= self.static_unbalance**2
         if np.any(bad):
@@ -179,9 +207,9 @@ class Rotor:
         nu = mu r_alpha^2; r_alpha is the radius of gyration about the elastic
         axis in semichords, x_alpha the c.g. distance aft of it.
         """
-        n = integer("n_blades", n_blades, minimum=1)
-        mu = _per_blade("mass_ratio", mass_ratio, n, minimum=0.0, strict=True)
-        r = _per_blade("radius_of_gyration", radius_of_gyration, n, minimum=0.0, strict=True)
+        n = _n_blades(n_blades)
+        mu = _per_blade("mass_ratio", mass_ratio, n)
+        r = _per_blade("radius_of_gyration", radius_of_gyration, n)
         return cls(n, mu * r**2, frequency_ratio, damping_ratio, mass_ratio=mu,
                    static_unbalance=static_unbalance, bending_frequency_ratio=bending_frequency_ratio,
                    bending_damping_ratio=bending_damping_ratio, elastic_axis=elastic_axis)
@@ -195,20 +223,20 @@ class Rotor:
         with ``through="stiffness"`` nu_j = nu_0. Other keywords go to
         :class:`Rotor` (damping, bending-torsion data).
         """
-        n = integer("n_blades", n_blades, minimum=1)
+        n = _n_blades(n_blades)
         return cls(n, inertia_ratio, **kwargs).mistune(one_blade_frequencies(n, ratio, blade), through)
 
     @classmethod
     def alternate_mistuned(cls, n_blades, inertia_ratio, ratio=1.05, through="inertia", **kwargs):
         """Alternate high/low blades, high/low = ``ratio``, mean frequency 1 (thesis (3-25))."""
-        n = integer("n_blades", n_blades, minimum=1)
+        n = _n_blades(n_blades)
         return cls(n, inertia_ratio, **kwargs).mistune(alternate_frequencies(n, ratio), through)
 
     @classmethod
     def random_mistuned(cls, n_blades, inertia_ratio, std, seed=None, distribution="normal",
                         keep_mean=True, through="inertia", **kwargs):
         """Randomly mistuned blade frequencies (see :func:`random_frequencies`)."""
-        n = integer("n_blades", n_blades, minimum=1)
+        n = _n_blades(n_blades)
         freq = random_frequencies(n, std, seed=seed, distribution=distribution, keep_mean=keep_mean)
         return cls(n, inertia_ratio, **kwargs).mistune(freq, through)
 
@@ -226,18 +254,24 @@ class Rotor:
             "stiffness": the inertias stay and the springs change.
         """
         choice("through", through, ("inertia", "stiffness"))
-        gamma = _per_blade("frequency_ratio", frequency_ratio, self.n_blades, minimum=0.0, strict=True)
+        gamma = _per_blade("frequency_ratio", frequency_ratio, self.n_blades)
         changes = {"frequency_ratio": gamma}
         if through == "inertia":
             scale = (self.frequency_ratio / gamma) ** 2
             changes["inertia_ratio"] = self.inertia_ratio * scale
             if self.mass_ratio is not None:
                 changes["mass_ratio"] = self.mass_ratio * scale
+            lo, hi = RATIO_RANGE
+            for name in ("inertia_ratio", "mass_ratio"):
+                if name in changes and np.any((changes[name] < lo) | (changes[name] > hi)):
+                    raise ValueError(f"frequency_ratio = {_show(frequency_ratio)} changes the inertias by "
+                                     f"(gamma_old / gamma)^2 (3-24) to {name} outside {lo:g}..{hi:g}; give "
+                                     "frequencies near the reference 1 (or through='stiffness')")
         return dataclasses.replace(self, **changes)
 
     def cyclic_shift(self, shift=1):
         """The same rotor with blade j relabelled j + shift (mod N)."""
-        shift = integer("shift", shift)
+        shift = integer("shift", shift, minimum=-self.n_blades, maximum=self.n_blades)
         changes = {name: np.roll(getattr(self, name), shift) for name in _BLADE_FIELDS
                    if getattr(self, name) is not None}
         return dataclasses.replace(self, **changes)
@@ -317,8 +351,25 @@ class Rotor:
 
 
 # ------------------------------------------------------------------ patterns
+def _n_blades(n_blades):
+    """N >= 1; a rotor's per-blade arrays must fit in memory (the analyses estimate their own work)."""
+    n = integer("n_blades", n_blades, minimum=1)
+    check_work(f"a rotor of {n} blades", memory=8.0 * len(_BLADE_FIELDS) * n,
+               advice="no blade row has that many blades")
+    return n
+
+
+def _show(value):
+    arr = np.asarray(value)
+    return repr(value) if arr.size <= 6 else f"array of shape {arr.shape}"
+
+
 def _ratio(ratio):
-    return positive_scalar("ratio", ratio, allowed="finite and > 0 (frequency of the high blade(s) over the low)")
+    r = float(real_array("ratio", ratio, minimum=FREQUENCY_RANGE[0], maximum=FREQUENCY_RANGE[1], ndim=0,
+                         allowed=f"finite and within {FREQUENCY_RANGE[0]:g}..{FREQUENCY_RANGE[1]:g} (frequency of "
+                                 "the high blade(s) over the low, 1.05 for 5 % mistuning)"))
+    check_unit("ratio", r, "fraction", level=abs(r - 1.0))
+    return r
 
 
 def one_blade_frequencies(n_blades, ratio=1.05, blade=0):
@@ -327,7 +378,7 @@ def one_blade_frequencies(n_blades, ratio=1.05, blade=0):
     omega_high = ratio N / (N - 1 + ratio), omega_low = N / (N - 1 + ratio)
     (for ratio 1.05: 1.05 N / (N + .05) and N / (N + .05); 1.044 and 0.994 for N = 9).
     """
-    n = integer("n_blades", n_blades, minimum=1)
+    n = _n_blades(n_blades)
     ratio = _ratio(ratio)
     blade = integer("blade", blade, minimum=0, maximum=n - 1)
     low = n / (n - 1 + ratio)
@@ -343,7 +394,7 @@ def alternate_frequencies(n_blades, ratio=1.05):
     for ratio 1.05 that is 2.1 N / (2.05 N + .05) (1.022 for N = 9) and
     omega_low = 2 N / (2.05 N + .05) (0.973).
     """
-    n = integer("n_blades", n_blades, minimum=1)
+    n = _n_blades(n_blades)
     ratio = _ratio(ratio)
     high = np.arange(n) % 2 == 0
     low = n / (ratio * high.sum() + (~high).sum())
@@ -364,18 +415,29 @@ def random_frequencies(n_blades, std, seed=None, distribution="normal", keep_mea
         Rescale so that the mean frequency is exactly 1 (omega_0 stays the
         mean blade frequency, (3-23)).
     """
-    n = integer("n_blades", n_blades, minimum=1)
-    std = float(real_array("std", std, minimum=0.0, ndim=0))
+    n = _n_blades(n_blades)
+    std = check_std(std)
     choice("distribution", distribution, ("normal", "uniform"))
-    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+    keep_mean = flag("keep_mean", keep_mean)
+    rng = np.random.default_rng(check_seed(seed))
     if distribution == "normal":
         delta = rng.normal(0.0, std, n)
     else:
         delta = rng.uniform(-np.sqrt(3) * std, np.sqrt(3) * std, n)
     freq = 1.0 + delta
-    if np.any(freq <= 0):
-        raise ValueError(f"std = {std:g} gives non-positive blade frequencies; use a smaller std")
+    if np.any(freq <= FREQUENCY_RANGE[0]):
+        raise ValueError(f"std = {std:g} gives non-positive blade frequencies; use a smaller std (a fraction of "
+                         "the mean frequency: 0.05 for 5 %)")
     return freq / freq.mean() if keep_mean else freq
+
+
+def check_std(std, name="std"):
+    """A mistuning level: the standard deviation of the blade frequencies over their mean, 0 <= std <= 1
+    (a UnitWarning above 0.5, which looks like percent)."""
+    value = float(real_array(name, std, minimum=0.0, maximum=1.0, ndim=0,
+                             allowed="finite and within 0..1 (a fraction of the mean frequency: 0.05 for 5 %)"))
+    check_unit(name, value, "fraction")
+    return value
 
 
 def average_inertia(frequency_ratio):
@@ -383,5 +445,8 @@ def average_inertia(frequency_ratio):
 
     I_j / I_0 = (omega_0 / omega_j)^2, so I_ave / I_0 = mean(gamma_j^-2).
     """
-    gamma = real_array("frequency_ratio", frequency_ratio, minimum=0.0, strict=True, ndim=1)
+    gamma = real_array("frequency_ratio", frequency_ratio, ndim=1, **_BOUNDS["frequency_ratio"],
+                       allowed=_ALLOWED["frequency_ratio"])
+    if gamma.size == 0:
+        raise ValueError("frequency_ratio must hold at least one blade frequency")
     return float(np.mean(gamma**-2.0))

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._frozen import ReadOnly
-from .._validate import check_u_bar_range, integer, positive_scalar
+from .._validate import MAX_GRID_POINTS, check_u_bar_range, integer, positive_scalar
 from ..flutter import state_space_crossings
 from ._chunks import run_chunks
 from .model import as_model
@@ -116,7 +116,7 @@ def flutter_sweep(rotor, fit, frequency_ratios, u_bar_range=(0.0, 10.0), *, thro
     model = as_model(rotor, fit, through)
     g = model.check_frequencies(frequency_ratios)
     lo, hi = check_u_bar_range(u_bar_range)
-    n_scan = integer("n_scan", n_scan, minimum=3)
+    n_scan = integer("n_scan", n_scan, minimum=3, maximum=MAX_GRID_POINTS)
     xtol = positive_scalar("xtol", xtol)
     grid = np.linspace(max(lo, 1e-3 * hi), hi, n_scan)
     tuned = _flutter_chunk(model.tuned_frequencies[None], model, grid, xtol)
