@@ -55,8 +55,9 @@ import numpy as np
 from scipy import optimize, signal
 
 from ._crossings import round_off
-from ._validate import check_fit, check_rotor, check_u_bar, choice, integer, positive_scalar, real_array
-from .model import cascade_matrices, cascade_ss
+from ._validate import (check_fit, check_rotor, check_timepts, check_u_bar, check_work, choice, complex_scalar, integer,
+                        positive_scalar, real_array)
+from .model import cascade_matrices, cascade_ss, default_name
 from .multiblade import aliased_nodal_diameter, traveling_wave_basis
 from .rotor import Rotor
 from ._frozen import ReadOnly
@@ -82,25 +83,35 @@ TWO_PI = 2.0 * np.pi
 
 
 # -------------------------------------------------------------------- validation
-def _check_omega(omega):
+def _check_omega(omega, grid=False):
+    """Excitation frequencies >= 0; a ``grid`` (of a frequency response, whose peaks and half-power points are
+    read between neighbours) must be strictly increasing: an unsorted grid is refused, not sorted, so that the
+    result's rows stay in the order the caller gave."""
     w = real_array("omega", omega, minimum=0.0, ndim=(0, 1),
                    allowed="finite and >= 0 (excitation frequencies n Omega / omega_0, or rad/s with omega_0)")
     w = np.atleast_1d(w)
     if w.size == 0:
         raise ValueError("omega must hold at least one excitation frequency")
+    bad = np.flatnonzero(np.diff(w) <= 0)
+    if grid and bad.size:
+        raise ValueError(f"omega must be a strictly increasing frequency grid (the peaks and half-power points are "
+                         f"found between neighbours); omega[{bad[0] + 1}] = {w[bad[0] + 1]:g} does not exceed "
+                         f"omega[{bad[0]}] = {w[bad[0]]:g}: give numpy.unique(omega)")
     return w
 
 
+def _check_response_work(sys, n_points, what, advice):
+    """Refuse (WorkLimitError) a response of ``sys`` at ``n_points`` frequencies or times beyond the limits of
+    :func:`rotor_ss.work_limits`: states, inputs and outputs stored per point, a Hessenberg solve per point."""
+    n_x, n_io = sys.nstates, sys.ninputs + sys.noutputs
+    check_work(f"{what} at {n_points} points of a {n_x}-state system",
+               memory=float(n_points) * 16.0 * (n_x + 2 * n_io * max(sys.ninputs, 1)),
+               flops=float(n_points) * 8.0 * n_x ** 2, advice=advice)
+
+
 def _check_forcing(forcing):
-    try:
-        if isinstance(forcing, (str, bytes)):
-            raise TypeError(forcing)
-        f = complex(forcing)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"forcing must be a complex number f_bar = f_cn + i f_sn (4-8); got {forcing!r}") from exc
-    if not np.isfinite(f) or f == 0:
-        raise ValueError(f"forcing must be finite and nonzero (f_bar = f_cn + i f_sn, (4-8)); got {forcing!r}")
-    return f
+    return complex_scalar("forcing", forcing, nonzero=True,
+                          allowed="a complex number f_bar = f_cn + i f_sn (4-8), finite and nonzero")
 
 
 def _check_blade(blade, n_blades):
@@ -133,19 +144,24 @@ def engine_order_ss(rotor, fit, u_bar, engine_order, outputs=("blade", "modal"),
         As :func:`~rotor_ss.model.cascade_ss` (default blade angles and modal coordinates).
     omega_0 : float, optional
         Reference frequency (rad/s) for a model in physical time.
+    name : str, optional
+        System name (default "blade_row_eo<n>").
 
     Returns
     -------
     control.StateSpace
+        Inputs (eo_cos, eo_sin): blade j feels the moment eo_cos(t) cos n theta_j + eo_sin(t) sin n theta_j;
+        a forcing of complex amplitude f_bar (4-8) drives them with eo_cos = Re[f_bar e^{i omega t}],
+        eo_sin = Re[-i f_bar e^{i omega t}] (:func:`engine_order_signal`).
     """
     check_rotor(rotor)
     check_fit(fit)
     n = integer("engine_order", engine_order, minimum=0)
     cm = cascade_matrices(rotor, fit)
     full = cm.state_space(u_bar, outputs=outputs, omega_0=omega_0, engine_order=n)
-    kwargs = {} if name is None else {"name": name}
     return control.ss(full.A, full.B[:, -2:], full.C, full.D[:, -2:], states=full.state_labels,
-                      inputs=["eo_cos", "eo_sin"], outputs=full.output_labels, **kwargs)
+                      inputs=["eo_cos", "eo_sin"], outputs=full.output_labels,
+                      name=default_name(f"blade_row_eo{n}", name))
 
 
 # ------------------------------------------------------------------- results
@@ -590,7 +606,7 @@ def engine_order_response(rotor, fit, u_bar, engine_order, omega, forcing=1.0, o
     check_rotor(rotor)
     check_fit(fit)
     n = integer("engine_order", engine_order, minimum=0)
-    w = _check_omega(omega)
+    w = _check_omega(omega, grid=True)
     f = _check_forcing(forcing)
     u = float(check_u_bar(u_bar))
     scale = 1.0 if omega_0 is None else positive_scalar("omega_0", omega_0,
@@ -601,6 +617,7 @@ def engine_order_response(rotor, fit, u_bar, engine_order, omega, forcing=1.0, o
     if u > 0:
         fit.check_k(w / scale / u, what="excitation reduced frequency omega b / U")
     sys = engine_order_ss(rotor, fit, u, n, outputs=("blade", "modal"), omega_0=omega_0)
+    _check_response_work(sys, w.size, "engine_order_response", "use fewer frequencies omega")
     frd = control.frequency_response(sys, w, squeeze=False)
     H = np.asarray(frd.complex)                               # (n_out, 2, n_w)
     resp = ((H[:, 0] - 1j * H[:, 1]) * f).T                  # (n_w, n_out)
@@ -720,10 +737,8 @@ def amplification_factor(rotor, fit, u_bar, engine_order, omega, tuned=None, kee
 
 # -------------------------------------------------------------- transients
 def _check_timepts(timepts, name="timepts"):
-    t = real_array(name, timepts, ndim=1, allowed="a 1-d array of finite, increasing times")
-    if t.size < 2 or np.any(np.diff(t) <= 0):
-        raise ValueError(f"{name} must be increasing with at least 2 points; got {t.size} point(s)")
-    return t
+    # from t >= 0: python-control applies the impulse or the initial state at timepts[0]
+    return check_timepts(timepts, name)
 
 
 def engine_order_signal(timepts, omega, forcing=1.0):
@@ -771,6 +786,7 @@ def blade_forced_response(rotor, fit, u_bar, timepts, inputs, engine_order=None,
     if u.shape != want:
         raise ValueError(f"inputs must have shape (n_inputs, n_t) = {want} (inputs {sys.input_labels[:3]}...); "
                          f"got {u.shape}")
+    _check_response_work(sys, t.size, "blade_forced_response", "use fewer times timepts")
     return control.forced_response(sys, t, u, initial_state=initial_state)
 
 
@@ -782,6 +798,9 @@ def response_envelope(y, axis=-1):
     a few decades (the abrupt start of a ring-down leaks into the whole record).
     """
     y = real_array("y", y)
+    axis = integer("axis", axis, minimum=-max(y.ndim, 1), maximum=max(y.ndim, 1) - 1)
+    if y.ndim == 0 or y.shape[axis] < 2:
+        raise ValueError(f"y must hold a signal of at least 2 samples along axis {axis}; got shape {y.shape}")
     return np.abs(signal.hilbert(y, axis=axis))
 
 
@@ -920,6 +939,8 @@ def blade_impulse_response(rotor, fit, u_bar, blade=0, timepts=None, outputs="bl
     sys = cascade_ss(rotor, fit, u_bar, outputs=outputs, omega_0=omega_0)
     name = f"{'m' if dof == 'alpha' else 'f'}[{j}]"
     index = sys.input_labels.index(name)
+    if t is not None:
+        _check_response_work(sys, t.size, "blade_impulse_response", "use fewer times timepts")
     resp = control.impulse_response(sys, t, input_indices=[index], squeeze=True)
     return BladeImpulseResponse._from(resp, j, sys, index)
 

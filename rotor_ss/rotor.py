@@ -39,6 +39,7 @@ import numpy as np
 
 from ._frozen import freeze
 from ._validate import check_axis, check_unit, check_work, choice, flag, integer, real_array
+from ._validate import _show as _show_value
 from ._validate import seed as check_seed
 
 __all__ = [
@@ -264,7 +265,7 @@ class Rotor:
             lo, hi = RATIO_RANGE
             for name in ("inertia_ratio", "mass_ratio"):
                 if name in changes and np.any((changes[name] < lo) | (changes[name] > hi)):
-                    raise ValueError(f"frequency_ratio = {_show(frequency_ratio)} changes the inertias by "
+                    raise ValueError(f"frequency_ratio = {_show_value(frequency_ratio)} changes the inertias by "
                                      f"(gamma_old / gamma)^2 (3-24) to {name} outside {lo:g}..{hi:g}; give "
                                      "frequencies near the reference 1 (or through='stiffness')")
         return dataclasses.replace(self, **changes)
@@ -359,9 +360,6 @@ def _n_blades(n_blades):
     return n
 
 
-def _show(value):
-    arr = np.asarray(value)
-    return repr(value) if arr.size <= 6 else f"array of shape {arr.shape}"
 
 
 def _ratio(ratio):

@@ -1,0 +1,227 @@
+"""Issue 14 (library part): every bad, extreme or mistaken input ends in a correct answer, a clear error naming
+the parameter (its value and what is allowed) or a warning. One test per class of problem, named after it."""
+
+import time
+import warnings
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import rotor_ss as rs
+from rotor_ss._validate import WorkLimitError
+
+from .data.thesis_tables import NU, table_11_arrays
+
+FIT_11 = rs.TransientAero.from_table(**table_11_arrays(), axis=0.5)
+TUNED = rs.Rotor(9, NU, elastic_axis=0.5)
+
+
+def test_booleans_are_refused_where_a_number_is_meant():
+    """True == 1 to numpy: every numeric parameter refuses bool and numpy.bool_ (TypeError naming it)."""
+    cases = [
+        ("n_blades", lambda: rs.Rotor(True, NU)),
+        ("inertia_ratio", lambda: rs.Rotor(9, True)),
+        ("inertia_ratio", lambda: rs.Rotor(9, [NU] * 8 + [True])),
+        ("frequency_ratio", lambda: rs.Rotor(9, NU, np.bool_(True))),
+        ("u_bar", lambda: rs.cascade_ss(TUNED, FIT_11, True)),
+        ("u_bar_range", lambda: rs.find_flutter(TUNED, FIT_11, (0.0, True))),
+        ("max_order", lambda: rs.engine_order_table(9, True)),
+        ("std", lambda: rs.random_frequencies(9, True)),
+        ("forcing", lambda: rs.engine_order_response(TUNED, FIT_11, 2.0, 1, [0.9, 1.0], forcing=True)),
+        ("engine_order", lambda: rs.engine_order_response(TUNED, FIT_11, 2.0, True, [0.9, 1.0])),
+        ("beta", lambda: rs.signed_beta(True)),
+    ]
+    for name, call in cases:
+        with pytest.raises(TypeError, match=name):
+            call()
+
+
+def test_extreme_values_end_in_a_named_error_not_inf_or_nan():
+    """1e300 / 1e-300 where a speed, a frequency or a ratio is meant: the allowed range, not overflow or
+    an 'unstable' from round-off."""
+    cases = [
+        (r"u_bar must be finite, >= 0 and <= 1e\+06", lambda: rs.cascade_ss(TUNED, FIT_11, 1e300)),
+        (r"u_bar_range .* 1e-06 <= u_max", lambda: rs.find_flutter(TUNED, FIT_11, (0.0, 1e-300))),
+        (r"k must be <= 1e\+150", lambda: rs.IsolatedAirfoil().coefficients(1e300)),
+        ("omega_0 must be", lambda: rs.cascade_ss(TUNED, FIT_11, 2.0, omega_0=1e300)),
+        (r"inertia_ratio must be finite and within 1e-12\.\.1e\+12", lambda: rs.Rotor(9, 1e300)),
+        (r"inertia_ratio must be finite and within", lambda: rs.Rotor(9, 1e-300)),
+        ("damping_ratio must be finite and within 0..10", lambda: rs.Rotor(9, NU, damping_ratio=1e300)),
+        ("ratio must be finite and within", lambda: rs.one_blade_frequencies(9, 1e300)),
+    ]
+    for pattern, call in cases:
+        with pytest.raises(ValueError, match=pattern):
+            call()
+
+
+def test_work_beyond_the_limits_is_refused_within_seconds():
+    """Huge tables, blade counts, grids and sample counts: WorkLimitError (a ValueError) with the estimate and
+    the way out, decided before any work; rs.work_limits raises the limits."""
+    t0 = time.perf_counter()
+    with pytest.raises(WorkLimitError, match=r"engine_order_table\(9, 1000000000000\).*GB of memory"):
+        rs.engine_order_table(9, 10**12)
+    with pytest.raises(WorkLimitError, match="blade-row model of 100000 blades.*per wave"):
+        rs.find_flutter(rs.Rotor(100000, NU), FIT_11)
+    with pytest.raises(WorkLimitError, match="1000000 blades"):
+        rs.cascade_ss(rs.Rotor(10**6, NU), FIT_11, 2.0)
+    with pytest.raises(WorkLimitError, match="a rotor of 100000000000 blades"):
+        rs.Rotor(10**11, NU)
+    with pytest.raises(ValueError, match="Glauert modes"):
+        rs.frequency_domain_flutter(TUNED, rs.WhiteheadCascade(1.0, 45.0), k=np.geomspace(0.02, 1e300, 20))
+    with pytest.raises(WorkLimitError, match="k holds 200000 reduced frequencies"):
+        rs.frequency_domain_flutter(TUNED, rs.IsolatedAirfoil(), k=np.linspace(0.01, 2.0, 200_000))
+    with pytest.raises(ValueError, match=r"n_scan must be an integer <= 100000"):
+        rs.find_flutter(TUNED, FIT_11, n_scan=10**9)
+    assert time.perf_counter() - t0 < 10.0
+    # the limits are the user's: a small one refuses a moderate frequency or time grid, and lifting it allows it
+    w, t = np.linspace(0.9, 1.1, 2000), np.linspace(0.0, 50.0, 2000)
+    with rs.work_limits(memory_gb=1e-3):
+        with pytest.raises(WorkLimitError, match="engine_order_response at 2000 points.*fewer frequencies"):
+            rs.engine_order_response(TUNED, FIT_11, 2.0, 1, w)
+        with pytest.raises(WorkLimitError, match="blade_impulse_response at 2000 points.*fewer times"):
+            rs.blade_impulse_response(TUNED, FIT_11, 2.0, timepts=t)
+    assert rs.engine_order_response(TUNED, FIT_11, 2.0, 1, w).omega.size == 2000
+
+
+def test_unsorted_frequencies_are_refused_naming_omega():
+    """A reversed or shuffled grid gave a wrong .peak() (peaks and half-power points are read between
+    neighbours): refused naming omega; the sorted grid answers (and evaluate() takes any order)."""
+    w = np.linspace(0.9, 1.1, 81)
+    for bad in (w[::-1], np.random.default_rng(1).permutation(w), np.r_[w[:5], w[4:]]):
+        with pytest.raises(ValueError, match="omega must be a strictly increasing frequency grid"):
+            rs.engine_order_response(TUNED, FIT_11, 2.0, 1, bad)
+    fr = rs.engine_order_response(TUNED, FIT_11, 2.0, 1, w)
+    peak = fr.peak()
+    direct = fr.evaluate(w[::-1])
+    assert np.allclose(np.abs(direct.blade_response if hasattr(direct, "blade_response") else direct)[::-1].max(),
+                       fr.blade_amplitude.max(), rtol=1e-12)
+    assert w[0] < peak[0] < w[-1]
+
+
+@pytest.fixture(scope="module")
+def unstaggered():
+    """The unstaggered cascade (s/c = 1, midchord) and its least-squares fit on a four-blade rotor."""
+    cascade = rs.WhiteheadCascade(1.0, 0.0)
+    rotor = rs.Rotor(4, NU, elastic_axis=0.5)
+    return cascade, rotor, rs.fit_transient(cascade, rs.interblade_phase_angles(4), axis=0.5)
+
+
+def test_divergence_is_found_by_every_route_at_stagger_0(unstaggered):
+    """`rotor-ss flutter --stagger 0 --exact` printed a divergence (StateSpace) and 'stable' (exact): the exact
+    routes now solve the static problem (docs/theory.md (D1)) and agree with the StateSpace route's real
+    eigenvalue to the fit's accuracy; the independent oracle is the per-wave static formula
+    u_D^2 = nu / (2 A(0+, beta)) of the torsion-only blade, lowest at beta = pi."""
+    cascade, rotor, fit = unstaggered
+    ss = rs.find_flutter(rotor, fit, (0.0, 12.0))
+    exact = rs.frequency_domain_flutter(rotor, cascade, (0.0, 12.0))
+    waves = rs.traveling_wave_flutter(rotor, cascade, u_bar_range=(0.0, 12.0))
+    A0 = cascade.coefficients(0.0, np.pi, axis=0.5)[1, 1]
+    oracle = np.sqrt(NU / (2.0 * A0.real))
+    for result in (ss, exact, waves.critical):
+        assert result.kind == "divergence" and result.frequency == 0.0
+        assert result.nodal_diameter == 2 and result.direction == "standing"
+    assert exact.u_bar == pytest.approx(oracle, rel=1e-9) and waves.critical.u_bar == pytest.approx(oracle, rel=1e-9)
+    assert ss.u_bar == pytest.approx(oracle, rel=1e-4)               # the fit's accuracy at k -> 0
+
+
+def test_unit_mistakes_warn_naming_the_unit():
+    """Legal values that are almost surely unit mistakes warn (UnitWarning); meaningless ones are refused."""
+    with pytest.warns(rs.UnitWarning, match="stagger_deg = 0.785 is in degrees but looks like radians"):
+        rs.WhiteheadCascade(1.0, 0.785)
+    with pytest.warns(rs.UnitWarning, match="beta = 36 is in radians but looks like degrees"):
+        rs.signed_beta(36.0)
+    with pytest.warns(rs.UnitWarning, match="60 % mistuning"):
+        rs.random_frequencies(9, 0.6, seed=1)
+    with pytest.raises(ValueError, match="std must be finite and within 0..1 .*0.05 for 5 %"):
+        rs.random_frequencies(9, 5)                           # 500 %: non-positive blade frequencies
+    with pytest.raises(ValueError, match="elastic_axis .* within -1..2 .* 50 looks like percent"):
+        rs.Rotor(9, NU, elastic_axis=50)
+    with pytest.warns(rs.UnitWarning, match="elastic_axis = 1.5 lies off the chord"):
+        rs.Rotor(9, NU, elastic_axis=1.5)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rs.WhiteheadCascade(1.0, 45.0)
+        rs.signed_beta(2.0 * np.pi * 4 / 9)
+        rs.random_frequencies(9, 0.05, seed=1)
+        rs.Rotor(9, NU, elastic_axis=0.5)
+
+
+def test_errors_blame_the_parameter_that_is_wrong():
+    """rotor.mistune(1e300) blamed inertia_ratio and response_envelope([]) said 'N'; a class or None where an
+    aerodynamic model or a fit is meant gave an AttributeError."""
+    with pytest.raises(ValueError, match="^frequency_ratio"):
+        TUNED.mistune(1e300)
+    with pytest.raises(ValueError, match="^frequency_ratio = 1000 changes the inertias .* inertia_ratio outside"):
+        rs.Rotor(9, 1e-11).mistune(1000.0)                      # a legal ratio, but the inertias fall to 1e-17
+    with pytest.raises(ValueError, match="^y must hold a signal"):
+        rs.response_envelope([])
+    with pytest.raises(TypeError, match="aero must be an aerodynamic model instance.*the class WhiteheadCascade"):
+        rs.frequency_domain_flutter(TUNED, rs.WhiteheadCascade)
+    with pytest.raises(TypeError, match="aero must be an aerodynamic model.*got None"):
+        rs.traveling_wave_flutter(TUNED, None)
+    with pytest.raises(TypeError, match="fit must be a rotor_ss.TransientAero.*got None"):
+        rs.cascade_ss(TUNED, None, 2.0)
+    with pytest.raises(TypeError, match="fit must be a rotor_ss.TransientAero.*the class TransientAero"):
+        rs.find_flutter(TUNED, rs.TransientAero)
+    with pytest.raises(TypeError, match="rotor must be"):
+        rs.cascade_ss(rs.Rotor, FIT_11, 2.0)
+
+
+def test_timepts_start_at_zero_and_increase():
+    """Negative times put the impulse at t = -10 (python-control applies it at timepts[0])."""
+    with pytest.raises(ValueError, match=r"timepts must start at a time >= 0.*timepts\[0\] = -10"):
+        rs.blade_impulse_response(TUNED, FIT_11, 2.0, timepts=np.linspace(-10.0, 10.0, 50))
+    with pytest.raises(ValueError, match=r"timepts must be strictly increasing; timepts\[2\]"):
+        rs.blade_forced_response(TUNED, FIT_11, 2.0, [0.0, 1.0, 1.0], np.zeros((9, 3)))
+    with pytest.raises(ValueError, match="timepts"):
+        rs.engine_order_signal([-1.0, 0.0, 1.0], 1.0)
+    assert rs.blade_impulse_response(TUNED, FIT_11, 2.0, timepts=np.linspace(0.0, 10.0, 50)).time[0] == 0.0
+
+
+def test_shared_objects_are_read_only():
+    """A cached fit or a rotor handed to two callers cannot be changed by one behind the other's back."""
+    from rotor_ss.app.config import default_case
+    fit = default_case().fit()
+    rotor = TUNED.mistune(rs.alternate_frequencies(9))
+    for arr in (fit.B0, fit.B2, FIT_11.g, rotor.inertia_ratio, rotor.frequency_ratio):
+        assert not arr.flags.writeable
+        with pytest.raises(ValueError, match="read-only"):
+            arr[...] = 0.0
+    assert default_case().fit().B0.flags.writeable is False
+
+
+def test_state_space_models_have_descriptive_names():
+    """python-control would call them 'sys[3]' (and plots 'sys[3]$indexed')."""
+    assert rs.cascade_ss(TUNED, FIT_11, 2.0).name == "blade_row"
+    assert rs.cascade_ss(TUNED, FIT_11, 2.0, engine_order=1).name == "blade_row_eo1"
+    assert rs.engine_order_ss(TUNED, FIT_11, 2.0, 2).name == "blade_row_eo2"
+    assert rs.nodal_diameter_ss(TUNED, FIT_11, 2.0, 1).name == "blade_row_nd1"
+    assert rs.cascade_ss(TUNED, FIT_11, 2.0, name="mine").name == "mine"
+
+
+_ANY_FLOAT = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.sampled_from([1e300, -1e300, 1e-300, 0.0]),
+                       st.booleans())
+
+
+@settings(max_examples=60, deadline=2000, suppress_health_check=[HealthCheck.too_slow])
+@given(n=st.one_of(st.integers(-3, 12), st.booleans(), st.floats(0, 12)), nu=_ANY_FLOAT, gamma=_ANY_FLOAT,
+       zeta=_ANY_FLOAT, axis=_ANY_FLOAT, u_bar=_ANY_FLOAT)
+def test_property_random_inputs_give_a_finite_result_or_a_named_error(n, nu, gamma, zeta, axis, u_bar):
+    """Random finite and non-finite values into the constructors and the StateSpace model: either a finite
+    result or a ValueError/TypeError whose message names the parameter it refuses."""
+    names = {"n_blades": n, "inertia_ratio": nu, "frequency_ratio": gamma, "damping_ratio": zeta,
+             "elastic_axis": axis, "u_bar": u_bar}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            rotor = rs.Rotor(n, nu, gamma, zeta, elastic_axis=axis)
+            if rotor.n_blades != 9:                          # the table's fit holds the nine-blade angles
+                return
+            sys = rs.cascade_ss(rotor, FIT_11, u_bar)
+        except (ValueError, TypeError) as exc:
+            message = str(exc)
+            assert any(message.startswith(name) or f" {name}" in message for name in names), message
+            return
+    assert np.all(np.isfinite(sys.A)) and np.all(np.isfinite(sys.B))
