@@ -225,3 +225,25 @@ def test_property_random_inputs_give_a_finite_result_or_a_named_error(n, nu, gam
             assert any(message.startswith(name) or f" {name}" in message for name in names), message
             return
     assert np.all(np.isfinite(sys.A)) and np.all(np.isfinite(sys.B))
+
+
+def test_the_installed_package_wins_over_a_folder_named_rotor_ss(tmp_path):
+    """Python started in the folder holding the clone (./rotor_ss/ is the repository) imported an empty
+    namespace package (AttributeError: no attribute 'WhiteheadCascade'): pyproject.toml's package-dir makes
+    the editable install a static path entry, and a regular package beats a namespace portion on sys.path."""
+    import pathlib
+    import subprocess
+    import sys
+    import sysconfig
+
+    site = pathlib.Path(sysconfig.get_paths()["purelib"])
+    if list(site.glob("__editable___rotor_ss_*_finder.py")):
+        pytest.skip("the editable install predates pyproject.toml's package-dir: reinstall (pip install -e .) "
+                    "to check it")
+    repo = pathlib.Path(rs.__file__).resolve().parents[1]
+    (tmp_path / "rotor_ss").symlink_to(repo, target_is_directory=True)
+    code = "import rotor_ss; print(rotor_ss.WhiteheadCascade.__name__, rotor_ss.__file__)"
+    out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    name, path = out.stdout.split()
+    assert name == "WhiteheadCascade" and pathlib.Path(path).resolve() == repo / "rotor_ss" / "__init__.py"
