@@ -660,3 +660,18 @@ def check_eig_work(what, n, count=1, *, complex_values=False, vectors=False, ext
     item = 16.0 if complex_values else 8.0
     memory = count * n * n * (item * 2 + (32.0 if vectors else 0.0)) + extra_memory
     return check_work(what, flops=flops, memory=memory, calls=count, advice=advice)
+
+
+#: Most (k, beta) points of exact coefficients one analysis evaluates: a cascade's coefficients cost about
+#: 0.5 ms per point (Whitehead, s/c = 1), so 200000 points are about two minutes.
+MAX_COEFFICIENT_POINTS = 200_000
+
+
+def check_coefficient_points(what, n_k, n_beta=1):
+    """Refuse (WorkLimitError) an analysis needing more than MAX_COEFFICIENT_POINTS exact coefficients."""
+    count = float(n_k) * float(n_beta)
+    if count > MAX_COEFFICIENT_POINTS:
+        raise WorkLimitError(f"{what} needs the aerodynamic coefficients at {count:.4g} (k, beta) points "
+                             f"({n_k:.0f} k x {n_beta:.0f} beta), more than {MAX_COEFFICIENT_POINTS} (a cascade's cost "
+                             "about 0.5 ms each); use a coarser grid (crossings are refined between grid points) or "
+                             "fewer interblade phase angles")

@@ -43,8 +43,9 @@ from scipy.linalg import block_diag
 
 from ._crossings import round_off, scan_crossings, track_branches
 from ._determinant import scan_flutter, static_coefficients, static_divergence
-from ._validate import (aero_model, axis_of, check_axis, check_fit, check_rotor, check_u_bar, check_u_bar_range,
-                        choice, complex_array, integer, k_grid, MAX_GRID_POINTS, positive_scalar, real_array)
+from ._validate import (MAX_GRID_POINTS, aero_model, axis_of, check_axis, check_coefficient_points, check_fit,
+                        check_rotor, check_u_bar, check_u_bar_range, choice, complex_array, integer, k_grid,
+                        positive_scalar, real_array)
 from .model import BladeRowModel, cascade_matrices, traveling_wave_matrices
 from .multiblade import blade_operator, signed_beta, traveling_wave_angles, traveling_wave_basis, wave_direction
 from .transient import TransientAero
@@ -715,6 +716,8 @@ def aerodynamic_damping(aero, k, beta, dof="torsion", inertia_ratio=None, mass_r
             raise ValueError(f"aerodynamic_damping(dof={dof!r}) needs mass_ratio mu = m / (pi rho b^2)")
         scale = positive_scalar("mass_ratio", mass_ratio)
     kb, bb = np.broadcast_arrays(k, beta)
+    if not isinstance(aero, TransientAero):                   # a fit's coefficients are cheap; exact ones are not
+        check_coefficient_points("aerodynamic_damping", kb.size)
     if isinstance(aero, TransientAero):
         fit = aero.transfer_axis(axis)
         fit.check_k(kb)                                          # FitRangeWarning outside the fit's k range
@@ -808,6 +811,7 @@ def frequency_domain_flutter(rotor, aero, u_bar_range=(0.0, np.inf), k=None, xto
     axis = axis_of(rotor, aero)
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
     k_grid_ = k_grid(k)
+    check_coefficient_points("frequency_domain_flutter", k_grid_.size, rotor.n_blades // 2 + 1)
     xtol = positive_scalar("xtol", xtol)
     n, d = rotor.n_blades, rotor.n_dof
     Ms, Cs, Ks = (block_diag(*X) for X in rotor.structural_matrices())

@@ -247,3 +247,22 @@ def test_the_installed_package_wins_over_a_folder_named_rotor_ss(tmp_path):
     assert out.returncode == 0, out.stderr
     name, path = out.stdout.split()
     assert name == "WhiteheadCascade" and pathlib.Path(path).resolve() == repo / "rotor_ss" / "__init__.py"
+
+
+def test_exact_coefficient_and_sample_counts_are_bounded():
+    """damping_sweep over 1e5 speeds x 1e3 angles ran for hours, a Monte Carlo of 1e9 samples died at 67 GB:
+    refused at once with the count and the way out."""
+    cascade = rs.WhiteheadCascade(1.0, 45.0)
+    t0 = time.perf_counter()
+    with pytest.raises(WorkLimitError, match=r"damping_sweep .* 1e\+08 \(k, beta\) points"):
+        rs.damping_sweep(rs.Rotor(9, NU, elastic_axis=0.5), cascade, np.linspace(0.1, 10, 10**5),
+                         np.linspace(0.0, 6.0, 10**3))
+    with pytest.raises(WorkLimitError, match="aerodynamic_damping"):
+        rs.aerodynamic_damping(cascade, np.linspace(0.1, 1.0, 10**6), 0.5, inertia_ratio=NU, axis=0.5)
+    with pytest.raises(WorkLimitError, match="traveling_wave_flutter"):
+        rs.traveling_wave_flutter(TUNED, cascade, beta=np.linspace(0.0, 6.0, 100), k=np.geomspace(0.01, 3.0, 5000))
+    with pytest.raises(WorkLimitError, match="1000000000 samples"):
+        rs.mistuning_samples(9, 0.05, 10**9)
+    with pytest.raises(WorkLimitError, match="mistuned rotors.*fewer rotors"):
+        rs.flutter_sweep(TUNED, FIT_11, np.broadcast_to(np.ones(9), (10**7, 9)))
+    assert time.perf_counter() - t0 < 10.0

@@ -9,7 +9,7 @@ import control
 import numpy as np
 
 from .._frozen import freeze
-from .._validate import check_u_bar, choice, integer, nonnegative_scalar, positive_scalar, real_array
+from .._validate import check_eig_work, check_u_bar, choice, integer, nonnegative_scalar, positive_scalar, real_array
 from ..model import CascadeMatrices, cascade_matrices
 from ..multiblade import StandingWaveBasis, engine_order_matrix, interblade_phase_angles, ring_laplacian
 from ..rotor import Rotor
@@ -132,6 +132,12 @@ class MistuningModel:
         if g.shape[1] != self.n_blades:
             raise ValueError(f"frequency_ratios must have one column per blade, shape (n_rotors, "
                              f"{self.n_blades}); got shape {g.shape}")
+        n_q = self.n_blades * self.rotor.n_dof
+        # each member: structural matrices (n_q x n_q), and at least one state matrix and its eigenvalues
+        n_x = 2 * n_q + (0 if self.fit is None else self.fit.n_lag * n_q)
+        check_eig_work(f"{g.shape[0]} mistuned rotors of {self.n_blades} blades ({n_x} states)", n_x, g.shape[0],
+                       extra_memory=8.0 * g.shape[0] * 3 * n_q ** 2,
+                       advice="use fewer rotors (frequency_ratios rows, n_samples) per call")
         return g
 
     def member(self, frequency_ratio):

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._frozen import ReadOnly
-from .._validate import aero_model, axis_of, choice, interblade_phases, nonnegative_scalar, real_array
+from .._validate import aero_model, axis_of, check_coefficient_points, choice, interblade_phases, nonnegative_scalar, real_array
 from ..flutter import aerodynamic_damping
 from ..multiblade import traveling_wave_angles
 from ._common import tuned_rotor
@@ -144,6 +144,7 @@ def damping_sweep(rotor, aero, reduced_velocity, beta=None, *, dof="torsion"):
     else:
         ratio, kw = float(rotor.inertia_ratio[0]), {"inertia_ratio": float(rotor.inertia_ratio[0])}
     k = 1.0 / v
+    check_coefficient_points("damping_sweep", k.size, beta.size)
     kb, bb = np.broadcast_arrays(k[None, :], beta[:, None])
     zeta, A = aerodynamic_damping(aero, kb, bb, dof=dof, axis=axis, full_output=True, **kw)    # eq. (49), (57)
     return DampingSweep(reduced_velocity=v, k=k, beta=beta, coefficient=2.0 * A / kb**2, zeta=zeta, dof=dof,

@@ -27,8 +27,8 @@ import warnings
 
 from .._determinant import dugundji_matrix, scan_flutter, static_coefficients, static_divergence
 from .._frozen import ReadOnly
-from .._validate import (aero_model, axis_of, check_u_bar_range, interblade_phases, k_grid, positive_scalar,
-                         real_array)
+from .._validate import (aero_model, axis_of, check_coefficient_points, check_u_bar_range, interblade_phases, k_grid,
+                         positive_scalar, real_array)
 from ..multiblade import traveling_wave_angles
 from ._common import aero_entries, blade_dofs, blade_structure, selection, tuned_rotor
 from .points import build_points
@@ -86,6 +86,7 @@ def traveling_wave_flutter(rotor, aero, beta=None, *, dofs=None, k=None, u_bar_r
     entries = aero_entries(rotor, keep)
     M, C, K = (X[None, None] for X in blade_structure(rotor, keep))
     grid = k_grid(k)
+    check_coefficient_points("traveling_wave_flutter", grid.size, beta.size)
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
     xtol = positive_scalar("xtol", xtol)
     scan = scan_flutter(lambda b, kk: dugundji_matrix(aero, b, kk, axis)[..., entries, :][..., :, entries],
@@ -230,6 +231,7 @@ def static_unbalance_sweep(rotor, aero, static_unbalance, beta=None, *, k=None, 
     rotors = [rotor.replace(static_unbalance=float(v)) for v in x]       # validates x_alpha^2 < r_alpha^2
     beta = _angles(rotor, beta)
     grid = k_grid(k)
+    check_coefficient_points("traveling_wave_flutter", grid.size, beta.size)
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
     M = np.stack([blade_structure(r, [0, 1])[0] for r in rotors])[:, None]
     _, C, K = blade_structure(rotor, [0, 1])
