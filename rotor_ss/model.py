@@ -679,7 +679,7 @@ def batch_state_matrices(rotors, fit, u_bar, omega_0=None):
     return cm.state_matrix(u[None, :], omega_0, structure), cm
 
 
-def cascade_ss(rotor, fit, u_bar, outputs="blade", omega_0=None, engine_order=None, name=None):
+def cascade_ss(rotor, fit, u_bar, outputs="blade", omega_0=None, engine_order=None, name=None, gust=None):
     """A tuned or mistuned blade row as a ``control.StateSpace``, thesis (3-26)-(3-34).
 
     States: the multiblade coordinates q (3-26) ('q_c[0]', 'q_c[1]', 'q_s[1]',
@@ -711,11 +711,16 @@ def cascade_ss(rotor, fit, u_bar, outputs="blade", omega_0=None, engine_order=No
         convention: a forcing of complex amplitude f_bar = f_cn + i f_sn (4-8) at the
         excitation frequency omega drives them with eo_cos(t) = Re[f_bar e^{i omega t}],
         eo_sin(t) = Re[-i f_bar e^{i omega t}] (:func:`~rotor_ss.engine_order_signal` gives
-        these signals, :func:`~rotor_ss.engine_order_amplitudes` their complex amplitudes
-        (f_bar, -i f_bar) for a frequency response); with f_bar = 1 blade j feels
+        these signals; their complex amplitudes are (f_bar, -i f_bar), as
+        :func:`~rotor_ss.engine_order_response` combines them); with f_bar = 1 blade j feels
         cos(omega t - n theta_j), a backward traveling wave (beta = -2 pi n / N).
     name : str, optional
         System name (default "blade_row", or "blade_row_eo<n>" with ``engine_order``).
+    gust : GustTransient, optional
+        A rational gust fit (:func:`~rotor_ss.fit_gust`): add the gust input signals 'w_g[j]' (upwash over
+        U at blade j's leading edge; with ``engine_order`` also 'wg_cos', 'wg_sin') through the gust's lag
+        states, docs/theory.md (W7) (:func:`~rotor_ss.gust_cascade_ss`); outputs may then include
+        "gust_load" ('m_g[j]', 'f_g[j]').
 
     Returns
     -------
@@ -738,6 +743,10 @@ def cascade_ss(rotor, fit, u_bar, outputs="blade", omega_0=None, engine_order=No
     >>> sys = cascade_ss(Rotor(9, 86.2), fit, u_bar=4.0)                 # doctest: +SKIP
     >>> sys.poles()                                                      # doctest: +SKIP
     """
+    if gust is not None:
+        from .gust_transient import gust_cascade_ss
+        return gust_cascade_ss(rotor, fit, gust, u_bar, outputs=outputs, omega_0=omega_0, engine_order=engine_order,
+                               name=name)
     return cascade_matrices(rotor, fit).state_space(u_bar, outputs=outputs, omega_0=omega_0,
                                                                 engine_order=engine_order, name=name)
 
