@@ -1,6 +1,9 @@
 """Issue 14 (library part): every bad, extreme or mistaken input ends in a correct answer, a clear error naming
 the parameter (its value and what is allowed) or a warning. One test per class of problem, named after it."""
 
+import pathlib
+import sys
+import sysconfig
 import time
 import warnings
 
@@ -12,6 +15,7 @@ from hypothesis import strategies as st
 import rotor_ss as rs
 from rotor_ss._validate import WorkLimitError
 
+from . import background
 from .data.thesis_tables import NU, table_11_arrays
 
 FIT_11 = rs.TransientAero.from_table(**table_11_arrays(), axis=0.5)
@@ -227,26 +231,36 @@ def test_property_random_inputs_give_a_finite_result_or_a_named_error(n, nu, gam
     assert np.all(np.isfinite(sys.A)) and np.all(np.isfinite(sys.B))
 
 
-def test_the_installed_package_wins_over_a_folder_named_rotor_ss(tmp_path):
+_REPO = pathlib.Path(rs.__file__).resolve().parents[1]
+#: Python started in a folder holding a link named rotor_ss to the repository (as a clone in ./rotor_ss/ is)
+_IMPORT_JOB = background.Job(argv=("sh", "-c", f'ln -s "{_REPO}" rotor_ss && exec "{sys.executable}" -c '
+                                               '"import rotor_ss; print(rotor_ss.WhiteheadCascade.__name__, '
+                                               'rotor_ss.__file__)"'), timeout=120.0)
+
+
+def _finder_install():
+    """True for an editable install made before pyproject.toml's package-dir (a meta-path finder)."""
+    return bool(list(pathlib.Path(sysconfig.get_paths()["purelib"]).glob("__editable___rotor_ss_*_finder.py")))
+
+
+def background_jobs(items):
+    """The import from the clone's parent folder, beside the other tests (tests/background.py)."""
+    wanted = not _finder_install() and any(
+        item.originalname == "test_the_installed_package_wins_over_a_folder_named_rotor_ss" for item in items)
+    return {"import from the parent folder": _IMPORT_JOB} if wanted else {}
+
+
+def test_the_installed_package_wins_over_a_folder_named_rotor_ss():
     """Python started in the folder holding the clone (./rotor_ss/ is the repository) imported an empty
     namespace package (AttributeError: no attribute 'WhiteheadCascade'): pyproject.toml's package-dir makes
     the editable install a static path entry, and a regular package beats a namespace portion on sys.path."""
-    import pathlib
-    import subprocess
-    import sys
-    import sysconfig
-
-    site = pathlib.Path(sysconfig.get_paths()["purelib"])
-    if list(site.glob("__editable___rotor_ss_*_finder.py")):
+    if _finder_install():
         pytest.skip("the editable install predates pyproject.toml's package-dir: reinstall (pip install -e .) "
                     "to check it")
-    repo = pathlib.Path(rs.__file__).resolve().parents[1]
-    (tmp_path / "rotor_ss").symlink_to(repo, target_is_directory=True)
-    code = "import rotor_ss; print(rotor_ss.WhiteheadCascade.__name__, rotor_ss.__file__)"
-    out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    out = background.result("import from the parent folder", _IMPORT_JOB).process
     assert out.returncode == 0, out.stderr
     name, path = out.stdout.split()
-    assert name == "WhiteheadCascade" and pathlib.Path(path).resolve() == repo / "rotor_ss" / "__init__.py"
+    assert name == "WhiteheadCascade" and pathlib.Path(path).resolve() == _REPO / "rotor_ss" / "__init__.py"
 
 
 def test_exact_coefficient_and_sample_counts_are_bounded():
@@ -263,6 +277,8 @@ def test_exact_coefficient_and_sample_counts_are_bounded():
         rs.traveling_wave_flutter(TUNED, cascade, beta=np.linspace(0.0, 6.0, 100), k=np.geomspace(0.01, 3.0, 5000))
     with pytest.raises(WorkLimitError, match="1000000000 samples"):
         rs.mistuning_samples(9, 0.05, 10**9)
+    with pytest.raises(WorkLimitError, match="1000000017 mistuning patterns of 9 blades"):
+        rs.mistuning_patterns(9, 0.05, n_random=10**9)
     with pytest.raises(WorkLimitError, match="mistuned rotors.*fewer rotors"):
         rs.flutter_sweep(TUNED, FIT_11, np.broadcast_to(np.ones(9), (10**7, 9)))
     assert time.perf_counter() - t0 < 10.0

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._frozen import ReadOnly
-from .._validate import check_u_bar, choice, integer, positive_scalar, real_array
+from .._validate import check_u_bar, check_work, choice, integer, positive_scalar, real_array
 from .bounds import whitehead_bound
 from .flutter import flutter_sweep
 from .forced import forced_response_sweep
@@ -97,6 +97,10 @@ def mistuning_patterns(n_blades, strength, families=_FAMILIES, *, harmonics=None
         choice("families", fam, _FAMILIES)
     phases = integer("phases", phases, minimum=1)
     n_random = integer("n_random", n_random, minimum=0)
+    n_harmonic = (n // 2 if harmonics is None else len(harmonics)) * phases
+    count = 1.0 + n_harmonic + n_random
+    check_work(f"{count:.0f} mistuning patterns of {n} blades", memory=count * (24.0 * n + 80.0),
+               advice="ask for fewer patterns (n_random, phases, harmonics)")
     j = np.arange(n)
     shapes, labels = [], []
     if "alternate" in families:
