@@ -209,9 +209,15 @@ _ANY_FLOAT = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.sample
                        st.booleans())
 
 
+def _mostly(lo, hi):
+    """Usually a sensible value (so that the analysis itself runs), otherwise anything."""
+    return st.one_of(st.floats(lo, hi), st.floats(lo, hi), st.floats(lo, hi), _ANY_FLOAT)
+
+
 @settings(max_examples=60, deadline=2000, suppress_health_check=[HealthCheck.too_slow])
-@given(n=st.one_of(st.integers(-3, 12), st.booleans(), st.floats(0, 12)), nu=_ANY_FLOAT, gamma=_ANY_FLOAT,
-       zeta=_ANY_FLOAT, axis=_ANY_FLOAT, u_bar=_ANY_FLOAT)
+@given(n=st.one_of(st.just(9), st.just(9), st.integers(-3, 12), st.booleans(), st.floats(0, 12)),
+       nu=_mostly(1.0, 1e4), gamma=_mostly(0.5, 2.0), zeta=_mostly(0.0, 0.1), axis=_mostly(0.0, 1.0),
+       u_bar=_mostly(0.0, 20.0))
 def test_property_random_inputs_give_a_finite_result_or_a_named_error(n, nu, gamma, zeta, axis, u_bar):
     """Random finite and non-finite values into the constructors and the StateSpace model: either a finite
     result or a ValueError/TypeError whose message names the parameter it refuses."""
@@ -282,3 +288,32 @@ def test_exact_coefficient_and_sample_counts_are_bounded():
     with pytest.raises(WorkLimitError, match="mistuned rotors.*fewer rotors"):
         rs.flutter_sweep(TUNED, FIT_11, np.broadcast_to(np.ones(9), (10**7, 9)))
     assert time.perf_counter() - t0 < 10.0
+
+
+_NAMED = ("beta", "B2", "B1", "B0", "G", "g", "axis", "k_range", "n_blades", "ratio", "std", "blade", "u_bar_range",
+          "u_bar")
+
+
+@settings(max_examples=40, deadline=3000, suppress_health_check=[HealthCheck.too_slow])
+@given(scale=_mostly(0.5, 2.0), entry=st.sampled_from(["B2", "B1", "B0", "G", "g"]), axis=_mostly(0.0, 1.0),
+       ratio=_mostly(0.9, 1.1), std=_mostly(0.0, 0.1), u_max=_mostly(0.5, 10.0))
+def test_property_tables_mistuning_and_flutter_give_a_finite_result_or_a_named_error(scale, entry, axis, ratio, std,
+                                                                                     u_max):
+    """A published table with one array scaled by a random value, the mistuning constructors and find_flutter's
+    speed range: a finite result, or a ValueError/TypeError naming what it refuses."""
+    arrays = table_11_arrays()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            arrays[entry] = np.asarray(arrays[entry]) * scale
+            fit = rs.TransientAero.from_table(**arrays, axis=axis if np.isfinite(axis) and abs(axis) < 1 else 0.5)
+            freq = np.concatenate([rs.one_blade_frequencies(9, ratio), rs.random_frequencies(9, std, seed=1)])
+            result = rs.find_flutter(TUNED, fit, (0.0, u_max), n_scan=5)
+        except (ValueError, TypeError) as exc:
+            message = str(exc)
+            assert any(message.startswith(name) or f" {name}" in message or f"{name} " in message
+                       for name in _NAMED), message
+            return
+    assert np.all(np.isfinite(fit.B0)) and np.all(np.isfinite(freq))
+    assert result.kind in ("flutter", "divergence", "stable", "unstable")
+    assert result.kind not in ("flutter", "divergence") or np.isfinite(result.u_bar)
