@@ -456,7 +456,7 @@ def gust_cascade_ss(rotor, fit, gust_fit, u_bar, outputs="blade", omega_0=None, 
     -------
     control.StateSpace
     """
-    from .model import cascade_matrices
+    from .model import cascade_matrices, default_name
     check_rotor(rotor)
     check_fit(fit)
     _check_gust_fit(gust_fit)
@@ -485,6 +485,6 @@ def gust_cascade_ss(rotor, fit, gust_fit, u_bar, outputs="blade", omega_0=None, 
         C = np.vstack([C, np.hstack([np.zeros((gsys.noutputs, nx)), gsys.C])])
         Dm = np.vstack([Dm, np.hstack([np.zeros((gsys.noutputs, base.ninputs)), gsys.D])])
         out_names += list(gsys.output_labels)
-    kwargs = {} if name is None else {"name": name}
+    name = default_name("blade_row_gust" if engine_order is None else f"blade_row_gust_eo{engine_order}", name)
     return control.ss(A, B, C, Dm, states=list(base.state_labels) + list(gsys.state_labels),
-                      inputs=list(base.input_labels) + list(gsys.input_labels), outputs=out_names, **kwargs)
+                      inputs=list(base.input_labels) + list(gsys.input_labels), outputs=out_names, name=name)
