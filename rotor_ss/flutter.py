@@ -463,11 +463,13 @@ def stability_locus(rotor, fit, u_bar_values, include_lags=True, name=None):
 # -------------------------------------------------------------- find flutter
 
 
-def state_space_crossings(cm, grid, structure=None, xtol=1e-10):
+def state_space_crossings(cm, grid, structure=None, xtol=1e-10, eigenvalues=None):
     """The crossing kernel on the eigenvalues of blade-row models over a u_bar grid (docs/theory.md (K1)).
 
     Growth rate Re p above round-off (:func:`rotor_ss._crossings.round_off`), speed u_bar itself; one case per rotor
-    (``structure`` of many rotors in these coordinates, or the model's own).
+    (``structure`` of many rotors in these coordinates, or the model's own). ``eigenvalues(A)`` computes the
+    eigenvalues of stacked state matrices (default ``numpy.linalg.eigvals``; a flutter map solves tuned rotors
+    nodal diameter by nodal diameter).
 
     Returns
     -------
@@ -475,17 +477,18 @@ def state_space_crossings(cm, grid, structure=None, xtol=1e-10):
         :func:`rotor_ss._crossings.scan_crossings`'s result; ``crossings`` keeps one member of each
         complex pair (Im p >= 0) and the real roots.
     """
+    eig = np.linalg.eigvals if eigenvalues is None else eigenvalues
     if structure is None:
-        lam = cm.eigenvalues(grid)[None]                                         # (1, n_u, n_x)
+        lam = eig(cm.state_matrix(grid))[None]                                   # (1, n_u, n_x)
 
         def evaluate(u, case):
-            return np.linalg.eigvals(cm.state_matrix(u))
+            return eig(cm.state_matrix(u))
     else:
         Ms, Cs, Ks = structure
-        lam = np.linalg.eigvals(cm.state_matrix(grid[None, :], structure=(Ms[:, None], Cs[:, None], Ks[:, None])))
+        lam = eig(cm.state_matrix(grid[None, :], structure=(Ms[:, None], Cs[:, None], Ks[:, None])))
 
         def evaluate(u, case):
-            return np.linalg.eigvals(cm.state_matrix(u, structure=(Ms[case], Cs[case], Ks[case])))
+            return eig(cm.state_matrix(u, structure=(Ms[case], Cs[case], Ks[case])))
 
     def growth(v, u):
         return v.real - round_off(v)
