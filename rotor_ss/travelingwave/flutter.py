@@ -23,10 +23,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._determinant import dugundji_matrix, scan_flutter
+import warnings
+
+from .._determinant import dugundji_matrix, scan_flutter, static_coefficients, static_divergence
 from .._frozen import ReadOnly
-from .._validate import (aero_model, axis_of, check_u_bar_range, interblade_phases, k_grid, positive_scalar,
-                         real_array)
+from .._validate import (aero_model, axis_of, check_coefficient_points, check_u_bar_range, interblade_phases, k_grid,
+                         positive_scalar, real_array)
 from ..multiblade import traveling_wave_angles
 from ._common import aero_entries, blade_dofs, blade_structure, selection, tuned_rotor
 from .points import build_points
@@ -84,6 +86,7 @@ def traveling_wave_flutter(rotor, aero, beta=None, *, dofs=None, k=None, u_bar_r
     entries = aero_entries(rotor, keep)
     M, C, K = (X[None, None] for X in blade_structure(rotor, keep))
     grid = k_grid(k, aero=aero, beta=beta)
+    check_coefficient_points("traveling_wave_flutter", grid.size, beta.size)
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
     xtol = positive_scalar("xtol", xtol)
     scan = scan_flutter(lambda b, kk: dugundji_matrix(aero, b, kk, axis)[..., entries, :][..., :, entries],
@@ -92,7 +95,21 @@ def traveling_wave_flutter(rotor, aero, beta=None, *, dofs=None, k=None, u_bar_r
     return build_points(scan, beta, grid, coordinate_names=names, dof_names=rotor.dof_names,
                         blade_map=selection(rotor, keep), n_blades=rotor.n_blades, method="traveling-wave",
                         parameters={"aero": repr(aero), "rotor": repr(rotor), "axis": axis, "dofs": names},
-                        u_bar_range=(lo, hi))
+                        u_bar_range=(lo, hi), static=_wave_divergence(aero, beta, axis, entries, K[0, 0]))
+
+
+def _wave_divergence(aero, beta, axis, entries, K):
+    """Lowest static divergence speed of every traveling wave (nan where none) and its mode: K - 2 u^2 A(0+, beta)
+    singular (docs/theory.md (D1)); a wave whose A(0+, beta) is complex (a staggered row, beta not 0 or pi) has
+    none. None when the model gives no k = 0 coefficients (a RuntimeWarning says so)."""
+    A0, reason = static_coefficients(aero, beta, axis)
+    if A0 is None:
+        warnings.warn(f"static divergence not checked: the model gives no coefficients at k = 0 ({reason})",
+                      RuntimeWarning, stacklevel=3)
+        return None
+    A0 = A0[..., entries, :][..., :, entries]
+    u, x = static_divergence(np.broadcast_to(K, A0.shape), 2.0 * A0)
+    return u[:, 0], x[:, :, 0]
 
 
 def _bending_torsion(rotor, what):
@@ -214,6 +231,7 @@ def static_unbalance_sweep(rotor, aero, static_unbalance, beta=None, *, k=None, 
     rotors = [rotor.replace(static_unbalance=float(v)) for v in x]       # validates x_alpha^2 < r_alpha^2
     beta = _angles(rotor, beta)
     grid = k_grid(k, aero=aero, beta=beta)
+    check_coefficient_points("traveling_wave_flutter", grid.size, beta.size)
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
     M = np.stack([blade_structure(r, [0, 1])[0] for r in rotors])[:, None]
     _, C, K = blade_structure(rotor, [0, 1])
