@@ -694,3 +694,13 @@ def test_demo_mach_tuned_and_mistuned_by_both_routes(capsys):
         assert abs(r["state_space_u_bar"] / r["persistent_u_bar"] - 1) < 5e-3
     assert rows["tuned"]["interblade_phase_deg"] == pytest.approx(120.0)
     assert rows["one blade"]["u_bar"] > rows["tuned"]["u_bar"]
+
+
+def test_flutter_exact_divergence_tells_one_story(capsys):
+    """`flutter --stagger 0 --exact`: both routes find the divergence (k = 0); the text compared the two k by
+    dividing by the exact k = 0 (a ZeroDivisionError after half the output). The changes are '-' where undefined."""
+    status, out, err = run(capsys, "flutter", "--stagger", "0", "--exact")
+    assert status == 0, err
+    assert "divergence (frequency zero) at u_bar" in out
+    line = next(ln for ln in out.splitlines() if "exact coefficients" in ln)
+    assert "divergence at u_bar = " in line and line.endswith(", -)")

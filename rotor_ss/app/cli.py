@@ -664,8 +664,10 @@ def _flutter(args):
         print(f"  {'phase':>6} " + " ".join(f"{p:6.0f}" for p in np.rad2deg(res.blade_phase)))
     if exact is not None:
         if exact.found:
-            print(f"  exact coefficients (frequency domain, no fit): u_bar = {exact.u_bar:.5f}, k = {exact.k:.5f} "
-                  f"({100 * (res.u_bar / exact.u_bar - 1):+.2f} %, {100 * (res.k / exact.k - 1):+.2f} %)")
+            def change(a, b):              # the fitted route against the exact one; '-' where undefined (k = 0)
+                return "-" if a is None or b is None or b == 0 else f"{100 * (a / b - 1):+.2f} %"
+            print(f"  exact coefficients (frequency domain, no fit): {exact.kind} at u_bar = {exact.u_bar:.5f}, "
+                  f"k = {exact.k:.5f} ({change(res.u_bar, exact.u_bar)}, {change(res.k, exact.k)})")
         else:
             print(f"  exact coefficients (frequency domain): {exact.kind}")
     if args.figure:
