@@ -487,15 +487,18 @@ def check_u_bar_range(u_bar_range, infinite_max=False):
 
 #: The elastic axis eta (fraction of chord aft of the leading edge) accepted: one chord beyond either edge.
 #: The transfer formulas after thesis (2-33) hold for any eta, but a typical section pitches about a point of
-#: its chord (0 <= eta <= 1, warned outside); farther out than a chord it is no blade section.
+#: its chord (0 <= eta <= 1); more than a quarter chord off it (AXIS_WARN) is warned (likely a unit or reference
+#: mistake), farther out than a chord it is no blade section.
 AXIS_RANGE = (-1.0, 2.0)
+AXIS_WARN = (-0.25, 1.25)
 
 
 def check_axis(value, name="elastic_axis"):
     """An elastic-axis location eta (fraction of chord aft of the leading edge), within AXIS_RANGE.
 
-    0 <= eta <= 1 (on the chord) is the usual place; within one chord outside it the value is accepted with
-    a :class:`~rotor_ss.UnitWarning`; beyond it refused (50 looks like percent: give 0.5).
+    0 <= eta <= 1 (on the chord) is the usual place; a little off the chord is accepted silently, more than a
+    quarter chord off it with a :class:`~rotor_ss.UnitWarning`; beyond one chord refused (50 looks like percent:
+    give 0.5).
     """
     lo, hi = AXIS_RANGE
     allowed = (f"a fraction of chord aft of the leading edge within {lo:g}..{hi:g} (0 = leading edge, 0.5 = "
@@ -505,9 +508,9 @@ def check_axis(value, name="elastic_axis"):
     if not lo <= eta <= hi:
         hint = f"; {eta:g} looks like percent of chord: give {eta / 100:g}" if 1.0 < eta <= 100.0 else ""
         raise ValueError(f"{name} must be {allowed}; got {value!r}{hint}")
-    if not 0.0 <= eta <= 1.0:
+    if not AXIS_WARN[0] <= eta <= AXIS_WARN[1]:
         where = "ahead of the leading edge" if eta < 0 else "behind the trailing edge"
-        warnings.warn(f"{name} = {eta:g} lies off the chord ({where}): eta is a fraction of chord aft of the "
+        warnings.warn(f"{name} = {eta:g} lies far off the chord ({where}): eta is a fraction of chord aft of the "
                       "leading edge, 0..1 on the blade (0.5 = midchord); is that the axis you meant?", UnitWarning,
                       stacklevel=user_stacklevel())
     return eta

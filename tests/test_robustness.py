@@ -142,7 +142,7 @@ def test_unit_mistakes_warn_naming_the_unit():
         rs.random_frequencies(9, 5)                           # 500 %: non-positive blade frequencies
     with pytest.raises(ValueError, match="elastic_axis .* within -1..2 .* 50 looks like percent"):
         rs.Rotor(9, NU, elastic_axis=50)
-    with pytest.warns(rs.UnitWarning, match="elastic_axis = 1.5 lies off the chord"):
+    with pytest.warns(rs.UnitWarning, match="elastic_axis = 1.5 lies far off the chord"):
         rs.Rotor(9, NU, elastic_axis=1.5)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -150,6 +150,8 @@ def test_unit_mistakes_warn_naming_the_unit():
         rs.signed_beta(2.0 * np.pi * 4 / 9)
         rs.random_frequencies(9, 0.05, seed=1)
         rs.Rotor(9, NU, elastic_axis=0.5)
+        rs.Rotor(9, NU, elastic_axis=-0.1)                   # a little ahead of the leading edge: no mistake
+        rs.Rotor(9, NU, elastic_axis=-1e-177)
 
 
 def test_errors_blame_the_parameter_that_is_wrong():
