@@ -1,6 +1,8 @@
 """Fixtures shared by the test modules: the cascades of the thesis's tables; the background jobs (slow checks in
 a fresh interpreter, tests/background.py) started when collection ends."""
 
+import os
+
 import pytest
 
 import rotor_ss as rs
@@ -9,8 +11,25 @@ from . import background
 from .shared import CASCADE45
 
 
+def _consumes_background(item):
+    """Whether ``item`` reads a background job: its module's ``background_jobs`` names one for it alone."""
+    jobs = getattr(getattr(item, "module", None), "background_jobs", None)
+    return bool(jobs and jobs([item]))
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """The tests that read background jobs run last, so that the in-process tests keep one core busy while
+    the jobs (tests/background.py) run on the other, and the results are ready when they are read."""
+    items.sort(key=_consumes_background)                 # stable: each group keeps its order
+
+
 def pytest_collection_finish(session):
-    """Submit, in the order the tests will ask for them, the background jobs the selected tests need."""
+    """Submit, in the order the tests will ask for them, the background jobs the selected tests need.
+
+    Under pytest-xdist every worker collects every test but runs a share of them: there the jobs run when
+    their test asks."""
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        return
     by_module = {}
     for item in session.items:
         module = getattr(item, "module", None)
