@@ -81,6 +81,7 @@ s/c = 1, leading edge).
 
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 
@@ -104,11 +105,17 @@ _BLOCK = 2 ** 20      # complex entries per temporary array (16 MB); k and the t
 RUN_POINTS = 14       # Chebyshev points per panel of the running integral of the row kernel
 
 
+@functools.lru_cache(maxsize=4096)
 def _bernoulli_polynomials(x, n_max):
-    """B_1(x)..B_n_max(x) (scipy's Bernoulli numbers, B_1 = -1/2)."""
+    """B_1(x)..B_n_max(x) (scipy's Bernoulli numbers, B_1 = -1/2), read-only.
+
+    Cached: every solve builds its row kernels afresh, at the few phase angles a rotor has, and this
+    sum in Python cost more than the rest of a kernel (0.65 ms a call)."""
     b = special.bernoulli(n_max)
-    return np.array([sum(math.comb(n, m) * b[m] * x ** (n - m) for m in range(n + 1))
-                     for n in range(1, n_max + 1)])
+    out = np.array([sum(math.comb(n, m) * b[m] * x ** (n - m) for m in range(n + 1))
+                    for n in range(1, n_max + 1)])
+    out.flags.writeable = False
+    return out
 
 
 class _RowKernel:
