@@ -168,6 +168,8 @@ class _VarPro:
         self.scale = max(float(np.sqrt(np.sum(self.wy ** 2))), 1e-300)
         # one QR serves all four columns of a group when their weights agree
         self.shared = [bool(np.all(self.w[cols] == self.w[cols][:1])) for cols in (slice(0, 4), slice(4, 8))]
+        # and one serves both groups when they also have the same columns and weights (the default)
+        self.one_system = bool(all(self.shared) and tilde_mass and np.all(self.w[0] == self.w[4]))
 
     @staticmethod
     def roots(x):
@@ -175,9 +177,13 @@ class _VarPro:
 
     def _systems(self, g):
         out = []
+        full = _design(self.k, g, True, self.static)      # the tilde part without mass: the same less column 0
         for (cols, mass), shared in zip(((slice(0, 4), True), (slice(4, 8), self.tilde_mass)), self.shared):
-            Phi = _design(self.k, g, mass, self.static)                      # (2 n_k, n_b)
-            A = self.w[cols][:1, :, None] * Phi[None] if shared else self.w[cols, :, None] * Phi[None]
+            Phi = full if mass else full[:, 1:]                              # (2 n_k, n_b)
+            if out and self.one_system:
+                A = out[0][1]                                                # the very same matrix
+            else:
+                A = self.w[cols][:1, :, None] * Phi[None] if shared else self.w[cols, :, None] * Phi[None]
             out.append((cols, A, mass))                                      # (1 or 4, 2 n_k, n_b)
         return out
 
@@ -185,8 +191,11 @@ class _VarPro:
         u = np.cumsum(x)
         g = np.exp(u)
         res = []
+        last = None
         for cols, A, _ in self._systems(g):
-            Q, _ = np.linalg.qr(A)
+            if last is None or A is not last[0]:                           # one QR per distinct system
+                last = (A, np.linalg.qr(A)[0])
+            Q = last[1]
             y = self.wy[cols]
             if Q.shape[0] == 1:
                 Q0 = Q[0]
