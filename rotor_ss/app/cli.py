@@ -48,6 +48,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import functools
 import json
 import math
 import os
@@ -1255,11 +1256,17 @@ def _prepare_outputs(args):
         check_writable(pathlib.Path(args.csv).parent)
 
 
+@functools.lru_cache(maxsize=1)
+def _parser():
+    """The parser main uses, built once per process (its ~160 options cost 5 ms; parsing does not change it)."""
+    return build_parser()
+
+
 def main(argv=None):
     """Run ``rotor-ss``; returns the exit status (module docstring: 0 success, 1 an invalid result that
     was printed, 2 any error, 128 + signal number when interrupted)."""
     global _RUN
-    parser = build_parser()
+    parser = _parser()
     try:
         args = parser.parse_args(argv)
     except UsageError as exc:
