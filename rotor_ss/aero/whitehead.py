@@ -340,6 +340,7 @@ class WhiteheadCascade:
         self._normal_gap = self._s * np.cos(xi)                 # distance of a neighbour from the chord line
         self._fixed = n_modes is not None
         self._cache = {}
+        self._rows = {}                                         # the row kernel on each grid, per beta
         # beyond ISOLATED_GAP_CHORD the neighbours' effect is below the solver's accuracy (class docstring)
         self._isolated = self._normal_gap / 2.0 >= self.ISOLATED_GAP_CHORD
         with np.errstate(over="ignore", divide="ignore"):
@@ -478,16 +479,31 @@ class WhiteheadCascade:
         modes = self._modes_for(k)
         for n in np.unique(modes):
             grid = _grid(int(n))
-            # the row kernel r = k_beta - 1/zeta on the chord (independent of k)
-            r_zeta = 0.5 * (kern[0].regular(grid.zeta) + kern[1].regular(grid.zeta))
             idx = np.flatnonzero(modes == n)
-            r_nodes = (0.5 * (kern[0].regular(grid.run_nodes) + kern[1].regular(grid.run_nodes))
-                       if np.any(k[idx] > K_TINY) else None)
+            r_zeta, r_nodes = self._row_values(kern, grid, beta, bool(np.any(k[idx] > K_TINY)))
             step = max(1, _BLOCK // (2 * grid.n * grid.n))
             for i in range(0, idx.size, step):
                 sel = idx[i:i + step]
                 out[sel] = self._solve_block(grid, kern, k[sel], beta, r_zeta, r_nodes)
         return out
+
+    _ROW_BYTES = 2 ** 25        # row-kernel values kept per cascade, oldest dropped first (the newest always)
+
+    def _row_values(self, kern, grid, beta, nodes):
+        """The row kernel r = k_beta - 1/zeta (independent of k) at ``grid.zeta`` and, if ``nodes``, at
+        ``grid.run_nodes`` (else None). Kept per (beta, grid): a flutter search solves the same few angles
+        at many k, and these values are the same computation each time."""
+        key = (beta, grid.n)
+        hit = self._rows.pop(key, None)
+        if hit is None:
+            hit = [0.5 * (kern[0].regular(grid.zeta) + kern[1].regular(grid.zeta)), None]
+        if nodes and hit[1] is None:
+            hit[1] = 0.5 * (kern[0].regular(grid.run_nodes) + kern[1].regular(grid.run_nodes))
+        self._rows[key] = hit
+        while len(self._rows) > 1 and sum(a.nbytes for v in self._rows.values() for a in v
+                                          if a is not None) > self._ROW_BYTES:
+            self._rows.pop(next(iter(self._rows)))
+        return hit[0], hit[1]
 
     def _wake_tail(self, kern, k):
         """T(k) = int_{-inf}^{-2} e^{ikv} r(v) dv of the row kernel r, for k > 0 (1-d array).
