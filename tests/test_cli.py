@@ -1,6 +1,7 @@
 """The rotor-ss command: the main job (demo), the DESIGN.md contract of `rotor-ss flutter --json`, the other
 subcommands, --help in the documents' terms, and errors (one line, exit status 2, nothing half-written)."""
 
+import copy
 import json
 import math
 import os
@@ -34,6 +35,17 @@ def run_json(capsys, *argv):
     status, out, err = run(capsys, *argv, "--json")
     assert status == 0, err
     return json.loads(out, parse_constant=_no_nan)
+
+
+_TUNED_FLUTTER = []
+
+
+def tuned_flutter_json(capsys):
+    """`rotor-ss flutter --json` of the thesis's rotor (the defaults), run once for the tests that read it: the
+    same command gives the same output, and each test gets its own copy."""
+    if not _TUNED_FLUTTER:
+        _TUNED_FLUTTER.append(run_json(capsys, "flutter"))
+    return copy.deepcopy(_TUNED_FLUTTER[0])
 
 
 # ------------------------------------------------------------------------------------ demo
@@ -124,7 +136,7 @@ def test_console_script_runs():
 def test_flutter_json_contract_defaults_are_the_thesis_rotor(capsys):
     """DESIGN.md: `rotor-ss flutter --json` prints one JSON object with at least u_bar, k, nodal_diameter,
     direction; defaults the thesis's nine-blade case (first mode to flutter: 40 deg forward, Section 3.2)."""
-    d = run_json(capsys, "flutter")
+    d = tuned_flutter_json(capsys)
     for key in ("u_bar", "k", "nodal_diameter", "direction"):
         assert key in d
     assert d["nodal_diameter"] == 1 and d["direction"] == "forward"
@@ -135,7 +147,7 @@ def test_flutter_json_contract_defaults_are_the_thesis_rotor(capsys):
 
 @pytest.mark.parametrize("mistuning, nd", [("one", 2), ("alternate", 1)])
 def test_flutter_mistuning_options(capsys, mistuning, nd):
-    tuned = run_json(capsys, "flutter")
+    tuned = tuned_flutter_json(capsys)
     d = run_json(capsys, "flutter", "--mistuning", mistuning, "--level", "0.05")
     assert d["nodal_diameter"] == nd and d["direction"] == "forward"
     assert d["u_bar"] > tuned["u_bar"] and d["k"] < tuned["k"]
