@@ -3,6 +3,8 @@
 Each test names the section, equation or table of report 001 it checks.
 """
 
+import functools
+
 import numpy as np
 import pytest
 from scipy.optimize import fsolve
@@ -11,11 +13,20 @@ import rotor_ss as rs
 from rotor_ss.aero.notation import to_dugundji
 
 from .data.thesis_tables import REPORT_001_TABLE_2, REPORT_001_TABLE_4, c
+from .shared import CASCADE45
 
 DEG = np.pi / 180.0
 EVERY_BETA = np.arange(0, 360, 10) * DEG          # every interblade phase angle, 10 deg apart
 V_UP_TO_10 = np.linspace(0.5, 10.0, 20)           # V / (omega b)
 THESIS_BLADE = rs.Rotor(9, 86.2, elastic_axis=0.5)  # nu = 86.2, midchord (report 001 Section 7, thesis 3.2)
+
+
+@functools.lru_cache(maxsize=None)
+def section_8_rotor_points():
+    """Section 8's bending-torsion rotor (N = 8, mu = 100, r_alpha = 0.5, omega_h / omega_alpha = 0.5,
+    x_alpha = 0.1, midchord) on the thesis's cascade, solved once for the three tests that read it (read-only)."""
+    rotor = rs.Rotor.bending_torsion(8, 100.0, 0.5, 0.5, static_unbalance=0.1, elastic_axis=0.5)
+    return rs.traveling_wave_flutter(rotor, CASCADE45, k=np.geomspace(0.1, 1.5, 30))
 
 
 def bending_blade(mass_ratio, n_blades=9, **kwargs):
@@ -353,7 +364,7 @@ def test_bending_torsion_determinant_both_parts_zero_every_beta(cascade45):
     """Section 8: for every interblade phase angle that flutters, the complex determinant vanishes in both
     parts at the solved (V / (b omega_alpha), omega / omega_alpha)."""
     rotor = rs.Rotor.bending_torsion(8, 100.0, 0.5, 0.5, static_unbalance=0.1, elastic_axis=0.5)
-    sol = rs.traveling_wave_flutter(rotor, cascade45, k=np.geomspace(0.1, 1.5, 30))
+    sol = section_8_rotor_points()
     fl = np.isfinite(sol.u_bar)
     assert fl.sum() >= 2
     d = rs.bending_torsion_determinant(rotor, cascade45, sol.k[fl], sol.beta[fl], sol.frequency[fl])
@@ -368,7 +379,7 @@ def test_bending_torsion_flutter_equals_the_mistuned_form_exact_solution_section
     N, mu, r, sigma, x = 8, 100.0, 0.5, 0.5, 0.1
     rotor = rs.Rotor.bending_torsion(N, mu, r, sigma, static_unbalance=x, elastic_axis=0.5)
     kk = np.geomspace(0.1, 1.5, 30)
-    tw = rs.traveling_wave_flutter(rotor, cascade45, k=kk).critical
+    tw = section_8_rotor_points().critical                  # traveling_wave_flutter(rotor, cascade45, k=kk)
     exact = rs.frequency_domain_flutter(rotor, cascade45, k=kk)
     for name in ("u_bar", "k", "frequency", "interblade_phase"):
         assert getattr(exact, name) == pytest.approx(getattr(tw, name), rel=1e-6), name
@@ -441,7 +452,7 @@ def test_bending_torsion_flutter_agrees_with_cascade_ss_poles_section_8(cascade4
     x_alpha = 0.1."""
     N, mu, r, sigma, x = 8, 100.0, 0.5, 0.5, 0.1
     rotor = rs.Rotor.bending_torsion(N, mu, r, sigma, static_unbalance=x, elastic_axis=0.5)   # omega_0 = omega_alpha
-    tw = rs.traveling_wave_flutter(rotor, cascade45, k=np.geomspace(0.1, 1.5, 30)).critical
+    tw = section_8_rotor_points().critical                  # traveling_wave_flutter(rotor, cascade45, k=30 points)
     fit = rs.fit_transient(cascade45, 2 * np.pi * np.arange(N // 2 + 1) / N, axis=0.5, method="least-squares",
                            lags=2)
     ss = rs.find_flutter(rotor, fit, (0.5, 4.0))
