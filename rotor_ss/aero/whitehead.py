@@ -487,6 +487,11 @@ class WhiteheadCascade:
                 out[sel] = self._solve_block(grid, kern, k[sel], beta, r_zeta, r_nodes)
         return out
 
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state["_rows"] = {}                 # a pickled cascade (process pools) does not carry the kept row values
+        return state
+
     _ROW_BYTES = 2 ** 25        # row-kernel values kept per cascade, oldest dropped first (the newest always)
 
     def _row_values(self, kern, grid, beta, nodes):
