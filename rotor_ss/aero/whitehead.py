@@ -118,6 +118,15 @@ def _bernoulli_polynomials(x, n_max):
     return out
 
 
+@functools.lru_cache(maxsize=1)
+def _gauss_legendre_16():
+    """numpy's 16-point Gauss-Legendre rule, read-only: computed once (1 ms a call, one call per solve)."""
+    t, w = np.polynomial.legendre.leggauss(16)
+    t.flags.writeable = False
+    w.flags.writeable = False
+    return t, w
+
+
 class _RowKernel:
     """The kernel K(zeta; d) = sum_n e^{i n beta} / (zeta - n d) for one d and beta."""
 
@@ -426,7 +435,7 @@ class WhiteheadCascade:
         """(m, nodes, weights): m exponentials and Gauss-Legendre panels on [2, 2 + length] for the far tail."""
         m, rate, length, panel, _ = self._tail_plan(k_max)
         n_panels = int(math.ceil(length / panel))
-        t, w = np.polynomial.legendre.leggauss(16)
+        t, w = _gauss_legendre_16()
         edges = 2.0 + np.linspace(0.0, length, n_panels + 1)
         half = 0.5 * np.diff(edges)
         mid = 0.5 * (edges[1:] + edges[:-1])
