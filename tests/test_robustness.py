@@ -136,6 +136,8 @@ def test_unit_mistakes_warn_naming_the_unit():
         rs.WhiteheadCascade(1.0, 0.785)
     with pytest.warns(rs.UnitWarning, match="beta = 36 is in radians but looks like degrees"):
         rs.signed_beta(36.0)
+    with pytest.warns(rs.UnitWarning, match="beta = 36 is in radians but looks like degrees"):
+        rs.WhiteheadCascade(1.0, 45.0).coefficients(0.3, 36.0)       # every aero model's coefficients
     with pytest.warns(rs.UnitWarning, match="60 % mistuning"):
         rs.random_frequencies(9, 0.6, seed=1)
     with pytest.raises(ValueError, match="std must be finite and within 0..1 .*0.05 for 5 %"):
@@ -148,6 +150,7 @@ def test_unit_mistakes_warn_naming_the_unit():
         warnings.simplefilter("error")
         rs.WhiteheadCascade(1.0, 45.0)
         rs.signed_beta(2.0 * np.pi * 4 / 9)
+        rs.WhiteheadCascade(1.0, 45.0).coefficients(0.3, 2.0 * np.pi * 4 / 9)
         rs.random_frequencies(9, 0.05, seed=1)
         rs.Rotor(9, NU, elastic_axis=0.5)
         rs.Rotor(9, NU, elastic_axis=-0.1)                   # a little ahead of the leading edge: no mistake

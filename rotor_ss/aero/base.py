@@ -143,7 +143,7 @@ def prepare_arguments(k, beta, axis):
     """
     k = real_array("k", k, minimum=0.0,
                    allowed="finite and >= 0 (reduced frequency omega b / U)")
-    beta = real_array("beta", beta, allowed="finite (interblade phase angle in radians)")
+    beta = real_array("beta", beta, unit="rad", allowed="finite (interblade phase angle in radians)")
     try:
         k, beta = np.broadcast_arrays(k, beta)
     except ValueError:
