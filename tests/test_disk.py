@@ -2,7 +2,6 @@
 a blade-row StateSpace and a disk StateSpace by signal names (control.interconnect)."""
 
 import pathlib
-import subprocess
 import sys
 
 import control
@@ -11,6 +10,7 @@ import pytest
 
 import rotor_ss as rs
 
+from . import background
 from .data.thesis_tables import NU, TABLE_2, table_11_arrays, transient_arrays
 from .test_model import assert_same_set
 
@@ -188,11 +188,21 @@ def test_bad_input():
         rs.BladeDiskModes.from_structure(np.eye(3), np.eye(3), [0, 0, 1])
 
 
+EXAMPLE = pathlib.Path(__file__).resolve().parents[1] / "examples" / "blade_row_on_flexible_disk.py"
+EXAMPLE_JOB = background.Job((sys.executable, str(EXAMPLE)), timeout=120)
+
+
+def background_jobs(items):
+    """The example's fresh-interpreter run, beside the other tests (tests/background.py)."""
+    if any(item.originalname == "test_example_blade_row_on_flexible_disk_runs" for item in items):
+        return {"example blade_row_on_flexible_disk": EXAMPLE_JOB}
+    return {}
+
+
 def test_example_blade_row_on_flexible_disk_runs():
     """examples/blade_row_on_flexible_disk.py: both paths (control.interconnect and (5-1)-(5-7)) give the same
     poles, and the softer the disk the lower the flutter speed."""
-    script = pathlib.Path(__file__).resolve().parents[1] / "examples" / "blade_row_on_flexible_disk.py"
-    res = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
+    res = background.result("example blade_row_on_flexible_disk", EXAMPLE_JOB).process
     assert res.returncode == 0, res.stderr[-2000:]
     text = res.stdout
     diff = float(text.split("interconnection vs (5-1)-(5-7): ")[1].split()[0])

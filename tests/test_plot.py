@@ -7,6 +7,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+import sys  # noqa: E402
+
 import control  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
@@ -15,6 +17,7 @@ import pytest  # noqa: E402
 import rotor_ss as rs  # noqa: E402
 from rotor_ss import plot  # noqa: E402
 
+from . import background  # noqa: E402
 from .shared import CASCADE45, thesis_fit  # noqa: E402
 
 NU = 86.2
@@ -210,16 +213,14 @@ def test_flutter_result_plots_its_own_mode():
     assert np.allclose(np.diff(phases), 40.0, atol=1.0)
 
 
-def test_only_the_figures_module_imports_matplotlib():
-    """Issue 13: no module outside rotor_ss.plot imports matplotlib or the figures module at import time.
-    python-control itself imports matplotlib.pyplot, so a fresh interpreter imports control first and then
-    every rotor_ss module but plot with the import statement spied on: none of them may import matplotlib or
-    rotor_ss.plot (the result objects' .plot() methods do, when called)."""
+def _module_names():
+    """Every rotor_ss module but the figures module."""
     import pkgutil
-    import subprocess
-    import sys
-    names = sorted(m.name for m in pkgutil.walk_packages(rs.__path__, "rotor_ss.") if m.name != "rotor_ss.plot")
-    assert len(names) > 30 and "rotor_ss.app.cli" in names and "rotor_ss.mistuning.montecarlo" in names
+    return sorted(m.name for m in pkgutil.walk_packages(rs.__path__, "rotor_ss.") if m.name != "rotor_ss.plot")
+
+
+def _import_spy_job():
+    names = _module_names()
     code = f"""
 import builtins, importlib, importlib.util, sys, control
 seen, real = [], builtins.__import__
@@ -238,7 +239,24 @@ for name in {names!r}:
 print(seen)
 print("rotor_ss.plot" in sys.modules)
 """
-    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    return background.Job((sys.executable, "-c", code), timeout=120)
+
+
+def background_jobs(items):
+    """The fresh interpreter of the import check, beside the other tests (tests/background.py)."""
+    if any(item.originalname == "test_only_the_figures_module_imports_matplotlib" for item in items):
+        return {"import spy": _import_spy_job()}
+    return {}
+
+
+def test_only_the_figures_module_imports_matplotlib():
+    """Issue 13: no module outside rotor_ss.plot imports matplotlib or the figures module at import time.
+    python-control itself imports matplotlib.pyplot, so a fresh interpreter imports control first and then
+    every rotor_ss module but plot with the import statement spied on: none of them may import matplotlib or
+    rotor_ss.plot (the result objects' .plot() methods do, when called)."""
+    names = _module_names()
+    assert len(names) > 30 and "rotor_ss.app.cli" in names and "rotor_ss.mistuning.montecarlo" in names
+    res = background.result("import spy", _import_spy_job()).process
     assert res.returncode == 0, res.stderr[-2000:]
     seen, plot_loaded = res.stdout.strip().splitlines()
     assert seen == "[]", seen
