@@ -3,12 +3,18 @@ a fresh interpreter, tests/background.py) started when collection ends."""
 
 import os
 
-import pytest
+# One BLAS thread per process: the suite runs the in-process tests and a background job side by side on a
+# 2-core machine, and the small matrices of these tests lose more to oversubscribed BLAS threads than they
+# gain (set before numpy is first imported; the background jobs inherit it).
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
-import rotor_ss as rs
+import pytest  # noqa: E402  (after the BLAS setting)
 
-from . import background
-from .shared import CASCADE45
+import rotor_ss as rs  # noqa: E402
+
+from . import background  # noqa: E402
+from .shared import CASCADE45  # noqa: E402
 
 
 def _consumes_background(item):
