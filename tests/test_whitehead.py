@@ -328,3 +328,17 @@ def test_any_input_ends_in_a_finite_answer_or_a_named_error(gap_chord, stagger, 
         else:
             assert out.shape[-len(tail):] == tail and np.all(np.isfinite(out))
     assert time.perf_counter() - start < 30.0
+
+
+def test_one_cascade_shared_by_threads_gives_the_serial_coefficients():
+    """The cascade keeps its row-kernel values per phase angle (a cache); threads that share one cascade (a
+    thread-pool executor) get exactly the coefficients of a fresh cascade solved serially."""
+    from concurrent.futures import ThreadPoolExecutor
+    k = np.linspace(0.05, 1.0, 12)
+    betas = np.deg2rad(np.arange(-160.0, 180.0, 40.0))
+    shared = rs.WhiteheadCascade(0.8, 30.0)
+    with ThreadPoolExecutor(4) as pool:
+        got = list(pool.map(lambda b: shared.coefficients(k, b, axis=0.5), np.tile(betas, 3)))
+    fresh = rs.WhiteheadCascade(0.8, 30.0)
+    want = [fresh.coefficients(k, b, axis=0.5) for b in np.tile(betas, 3)]
+    assert all(np.array_equal(g, w) for g, w in zip(got, want))

@@ -83,6 +83,7 @@ from __future__ import annotations
 
 import functools
 import math
+import threading
 import warnings
 
 import numpy as np
@@ -102,6 +103,7 @@ TWO_PI = 2.0 * np.pi
 K_TINY = 1e-12
 TAIL_RATE = 2.0       # slowest decay (per semichord) left to the numerical tail of the wake integral
 _BLOCK = 2 ** 20      # complex entries per temporary array (16 MB); k and the tail are taken in blocks
+_ROWS_LOCK = threading.Lock()   # guards the cascades' kept row-kernel values (dict updates from threads)
 RUN_POINTS = 14       # Chebyshev points per panel of the running integral of the row kernel
 
 
@@ -508,15 +510,17 @@ class WhiteheadCascade:
         ``grid.run_nodes`` (else None). Kept per (beta, grid): a flutter search solves the same few angles
         at many k, and these values are the same computation each time."""
         key = (beta, grid.n)
-        hit = self._rows.pop(key, None)
+        with _ROWS_LOCK:                                   # one cascade may serve several threads
+            hit = self._rows.pop(key, None)
         if hit is None:
             hit = [0.5 * (kern[0].regular(grid.zeta) + kern[1].regular(grid.zeta)), None]
         if nodes and hit[1] is None:
-            hit[1] = 0.5 * (kern[0].regular(grid.run_nodes) + kern[1].regular(grid.run_nodes))
-        self._rows[key] = hit
-        while len(self._rows) > 1 and sum(a.nbytes for v in self._rows.values() for a in v
-                                          if a is not None) > self._ROW_BYTES:
-            self._rows.pop(next(iter(self._rows)))
+            hit = [hit[0], 0.5 * (kern[0].regular(grid.run_nodes) + kern[1].regular(grid.run_nodes))]
+        with _ROWS_LOCK:
+            self._rows[key] = hit
+            while len(self._rows) > 1 and sum(a.nbytes for v in self._rows.values() for a in v
+                                              if a is not None) > self._ROW_BYTES:
+                self._rows.pop(next(iter(self._rows)))
         return hit[0], hit[1]
 
     def _wake_tail(self, kern, k):
