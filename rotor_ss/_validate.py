@@ -81,6 +81,23 @@ def _show(value, limit=6):
     return f"array of shape {arr.shape}"
 
 
+def _numeric(name, value, kinds, plural, single):
+    """``value`` as an ndarray, refusing what is no number: strings, classes, None, booleans (also inside a list
+    that numpy would turn into floats: True hides a mistaken argument) and ragged lists. The three phrases name
+    what is allowed in the messages of :func:`real_array` and :func:`complex_array`."""
+    if isinstance(value, (str, bytes, type)) or value is None:
+        raise TypeError(f"{name} must be {kinds}; got {value!r}")
+    if _has_bool(value):
+        raise TypeError(f"{name} must be {plural}, not booleans; got {_show(value)}")
+    try:
+        arr = np.asarray(value)
+    except Exception as exc:  # ragged lists and similar
+        raise ValueError(f"{name} must be {single}; got {value!r}") from exc
+    if arr.dtype == bool:
+        raise TypeError(f"{name} must be {plural}, not booleans; got {_show(value)}")
+    return arr
+
+
 def real_array(name, value, *, minimum=None, strict=False, maximum=None,
                finite=True, ndim=None, allowed=None, unit=None):
     """Return ``value`` as a float ndarray, checked.
@@ -108,18 +125,7 @@ def real_array(name, value, *, minimum=None, strict=False, maximum=None,
     Booleans are refused (``True`` is not a number: it hides a mistaken argument), also inside
     a list such as ``[1.0, True]`` that numpy would turn into floats.
     """
-    if isinstance(value, (str, bytes)):
-        raise TypeError(f"{name} must be a real number or array of real numbers; got {value!r}")
-    if isinstance(value, type) or value is None:
-        raise TypeError(f"{name} must be a real number or array of real numbers; got {value!r}")
-    if _has_bool(value):
-        raise TypeError(f"{name} must be real numbers, not booleans; got {_show(value)}")
-    try:
-        arr = np.asarray(value)
-    except Exception as exc:  # ragged lists and similar
-        raise ValueError(f"{name} must be a real number or array; got {value!r}") from exc
-    if arr.dtype == bool:                 # True is not a number (it hides a mistaken argument)
-        raise TypeError(f"{name} must be real numbers, not booleans; got {_show(value)}")
+    arr = _numeric(name, value, "a real number or array of real numbers", "real numbers", "a real number or array")
     if arr.dtype == object or not np.issubdtype(arr.dtype, np.number):
         raise TypeError(f"{name} must be real-valued numbers; got {_show(value)} of type {arr.dtype}")
     if np.iscomplexobj(arr):
@@ -336,16 +342,7 @@ def scalar_or_pair(name, value, check):
 
 def complex_array(name, value):
     """Return ``value`` as a finite complex ndarray (airforce coefficients A_R + i A_I, ...)."""
-    if isinstance(value, (str, bytes, type)) or value is None:
-        raise TypeError(f"{name} must be (complex) numbers; got {value!r}")
-    if _has_bool(value):
-        raise TypeError(f"{name} must be (complex) numbers, not booleans; got {_show(value)}")
-    try:
-        arr = np.asarray(value)
-    except Exception as exc:  # ragged lists and similar
-        raise ValueError(f"{name} must be a (complex) number or array; got {value!r}") from exc
-    if arr.dtype == bool:
-        raise TypeError(f"{name} must be (complex) numbers, not booleans; got {_show(value)}")
+    arr = _numeric(name, value, "(complex) numbers", "(complex) numbers", "a (complex) number or array")
     if arr.dtype == object or not np.issubdtype(arr.dtype, np.number):
         raise TypeError(f"{name} must be (complex) numbers; got {value!r}")
     arr = arr.astype(complex)
