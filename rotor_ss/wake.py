@@ -45,12 +45,14 @@ Nothing here imports matplotlib.
 from __future__ import annotations
 
 import numbers
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
 from ._frozen import freeze
-from ._validate import choice, integer, positive_scalar, real_array
+from ._validate import choice, integer, positive_scalar, real_array, user_stacklevel
+from ._warnings import UnitWarning
 from .aero.base import check_axis, require_gust_model
 from .multiblade import aliased_nodal_diameter
 
@@ -301,6 +303,10 @@ class GustForcing:
         return f"GustForcing(aero={self.aero!r}, upwash={self.upwash:.6g})"
 
 
+#: A flow-angle fluctuation beyond this (radians, about 20 deg) is no small perturbation: likely degrees.
+_LARGE_FLOW_ANGLE = 0.35
+
+
 def gust_forcing(aero, upwash=None, flow_angle=None, flow_angle_deg=None):
     """A gust forcing: its exact aerodynamic model and its amplitude, given once as an upwash or a flow angle.
 
@@ -334,6 +340,10 @@ def gust_forcing(aero, upwash=None, flow_angle=None, flow_angle_deg=None):
         w = _check_amplitude(name, value, "a finite flow-angle fluctuation in " + ("radians" if real else "degrees"))
         if w.imag != 0:
             raise TypeError(f"{name} must be a real angle; got {value!r} (give a complex upwash for a phase)")
+        if real and abs(w.real) > _LARGE_FLOW_ANGLE:         # linear gust theory: a few degrees at most
+            warnings.warn(f"flow_angle = {w.real:g} is in radians ({np.rad2deg(w.real):g} deg) but looks like "
+                          f"degrees: give radians (numpy.deg2rad) or flow_angle_deg", UnitWarning,
+                          stacklevel=user_stacklevel())
         w = complex(w.real if real else np.deg2rad(w.real))
     if w == 0:
         raise ValueError(f"{name} must be nonzero (the gust amplitude); got {value!r}")

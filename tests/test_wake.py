@@ -5,6 +5,8 @@ Oracles: the engine-order matrix T of thesis (4-7) and Table 8 (typed in below),
 Sears' closed form, and the k -> 0 rate.
 """
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -146,6 +148,11 @@ def test_bad_input_names_the_parameter(cascade45):
         gust_forcing(cascade45, upwash=True)
     with pytest.raises(TypeError, match="flow_angle"):
         gust_forcing(cascade45, flow_angle=0.1j)
+    with pytest.warns(rs.UnitWarning, match="flow_angle = 5 is in radians .* looks like degrees"):
+        gust_forcing(cascade45, flow_angle=5.0)                  # 5 deg given to the radian parameter
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        gust_forcing(cascade45, flow_angle=np.deg2rad(5.0))      # a small angle in radians: no warning
     with pytest.raises(ValueError, match="once"):
         gust_forcing(cascade45, upwash=0.1, flow_angle=0.1)
     with pytest.raises(ValueError, match="upwash"):
