@@ -20,7 +20,6 @@ prescribes ("replace A-bar_R by -A-dbar_I and A-bar_I by A-dbar_R").
 from __future__ import annotations
 
 import numpy as np
-from scipy import optimize
 
 from .aero.notation import standing_wave_parts
 
@@ -127,105 +126,177 @@ def fit_errors(k, data, fitted):
 
 
 # ------------------------------------------------------------------ least squares (Roger)
-def _design(k, g, mass, static):
-    """Real design matrix of P(ik) = [B2] s^2 + B1 s + [B0] + sum G_l s/(s+g_l): rows Re then Im."""
-    s = 1j * k
-    cols = []
-    if mass:
-        cols.append(s ** 2)
-    cols.append(s)
-    if not static:
-        cols.append(np.ones_like(s))
-    Phi = np.concatenate([np.stack(cols, axis=-1), s[:, None] / (s[:, None] + g[None, :])], axis=-1)
-    return np.concatenate([Phi.real, Phi.imag], axis=0)
-
-
 class _VarPro:
-    """Variable projection for one phase angle: linear least squares given the lag roots.
+    """Variable projection for a batch of fits (one per phase angle and starting point), thesis (2-18).
 
-    The roots are parametrized as u_1 = log g_1, u_i = u_(i-1) + x_i (x_i >= log ratio), so they
-    stay sorted and at least ``ratio`` apart: two coalescing roots would fit a double pole with
-    huge residues of opposite sign, useless (and badly conditioned) in a state-space model.
+    For given lag roots the B's and G's of all eight fitted functions follow from linear least squares
+    (Golub & Pereyra 1973); what is left to optimize is the weighted residual of the projection as a
+    function of the roots alone, whose Jacobian is Golub and Pereyra's
+
+        d r / d g_l = -(P_perp dA_l) c - (A^+)^T dA_l^T r,     dA_l = d/dg_l of the lag column s / (s + g_l),
+
+    with P_perp = I - A A^+ (from one QR of A) and c = A^+ y.
+
+    The roots are parametrized as u_1 = log g_1, u_i = u_(i-1) + x_i (x_i >= log ratio), so they stay sorted
+    and at least ``ratio`` apart: two coalescing roots would fit a double pole with huge residues of opposite
+    sign, useless (and badly conditioned) in a state-space model. A root above ``log_hi`` is penalized.
     """
 
     def __init__(self, k, data, weights, tilde_mass, static, log_hi, penalty=10.0):
-        # data (n_k, 8) complex, weights (n_k, 8) real > 0
+        # data (n_beta, n_k, 8) complex, weights (n_k, 8) real > 0
         self.k = k
         self.static = static
-        self.tilde_mass = tilde_mass
         self.log_hi = log_hi
         self.penalty = penalty
         if static:
             i0 = int(np.flatnonzero(k == 0)[0])
-            self.B0 = data[i0].real.copy()
-            data = data - self.B0[None, :]
+            self.B0 = data[:, i0].real.copy()                                    # (n_beta, 8)
+            data = data - self.B0[:, None, :]
         else:
             self.B0 = None
-        y = np.concatenate([data.real, data.imag], axis=0)                    # (2 n_k, 8)
-        w = np.concatenate([weights, weights], axis=0)
-        self.wy = (w * y).T                                                   # (8, 2 n_k)
-        self.w = w.T                                                          # (8, 2 n_k)
-        self.scale = max(float(np.sqrt(np.sum(self.wy ** 2))), 1e-300)
-        # one QR serves all four columns of a group when their weights agree
-        self.shared = [bool(np.all(self.w[cols] == self.w[cols][:1])) for cols in (slice(0, 4), slice(4, 8))]
-        # and one serves both groups when they also have the same columns and weights (the default)
-        self.one_system = bool(all(self.shared) and tilde_mass and np.all(self.w[0] == self.w[4]))
-
-    @staticmethod
-    def roots(x):
-        return np.exp(np.cumsum(x))
-
-    def _systems(self, g):
-        out = []
-        full = _design(self.k, g, True, self.static)      # the tilde part without mass: the same less column 0
-        for (cols, mass), shared in zip(((slice(0, 4), True), (slice(4, 8), self.tilde_mass)), self.shared):
-            Phi = full if mass else full[:, 1:]                              # (2 n_k, n_b)
-            if out and self.one_system:
-                A = out[0][1]                                                # the very same matrix
+        w = np.concatenate([weights, weights], axis=0)                          # (2 n_k, 8): Re rows, Im rows
+        wy = w[None] * np.concatenate([data.real, data.imag], axis=1)          # (n_beta, 2 n_k, 8)
+        self.scale = np.maximum(np.sqrt(np.sum(wy ** 2, axis=(1, 2))), 1e-300)
+        # the mean and the tilde part, each one system when its four types have the same weights (the
+        # default: one QR for four right-hand sides), else one per type
+        self.groups = []
+        for cols, mass in ((slice(0, 4), True), (slice(4, 8), tilde_mass)):
+            wg, yg = w[:, cols], wy[:, :, cols]
+            if np.all(wg == wg[:, :1]):
+                self.groups.append((cols, mass, wg[None, :, :1], yg[:, None]))          # (1, M, 1), (nb, 1, M, 4)
             else:
-                A = self.w[cols][:1, :, None] * Phi[None] if shared else self.w[cols, :, None] * Phi[None]
-            out.append((cols, A, mass))                                      # (1 or 4, 2 n_k, n_b)
+                self.groups.append((cols, mass, wg.T[:, :, None], yg.transpose(0, 2, 1)[..., None]))  # (4, M, 1)
+
+    def _columns(self, g):
+        """Real design columns for roots g (n, L): the polynomial ones (M, 3) and the lag ones with their
+        g-derivatives (n, M, L)."""
+        s = 1j * self.k
+        poly = [s ** 2, s] + ([] if self.static else [np.ones_like(s)])
+        lag = s[None, :, None] / (s[None, :, None] + g[:, None, :])
+        dlag = -lag / (s[None, :, None] + g[:, None, :])
+        stack = lambda z: np.concatenate([z.real, z.imag], axis=-2)             # noqa: E731
+        return stack(np.stack(poly, axis=-1)), stack(lag), stack(dlag)
+
+    def _solve(self, g, beta_rows, jacobian):
+        """Per group: weighted design A, its QR, the coefficients, residuals and (optionally) d residual / d g."""
+        poly, lag, dlag = self._columns(g)
+        n, L = g.shape
+        out = []
+        for cols, mass, wg, yg in self.groups:
+            base = poly if mass else poly[:, 1:]
+            Phi = np.concatenate([np.broadcast_to(base, (n,) + base.shape), lag], axis=-1)   # (n, M, nb)
+            A = wg[None] * Phi[:, None]                                          # (n, m, M, nb)
+            Y = yg[beta_rows]                                                    # (n, m, M, r)
+            Q, R = np.linalg.qr(A)
+            QtY = np.swapaxes(Q, -1, -2) @ Y
+            coef = np.linalg.solve(R, QtY)                                       # (n, m, nb, r)
+            res = Y - Q @ QtY
+            dres = None
+            if jacobian:
+                D = wg[None] * dlag[:, None]                                     # (n, m, M, L)
+                PD = D - Q @ (np.swapaxes(Q, -1, -2) @ D)
+                Z = Q @ np.swapaxes(np.linalg.inv(R), -1, -2)                   # (A^+)^T
+                DtR = np.swapaxes(D, -1, -2) @ res                               # (n, m, L, r)
+                dres = -(PD[..., :, :, None] * coef[:, :, None, -L:, :]
+                         + Z[..., -L:, None] * DtR[:, :, None, :, :])           # (n, m, M, L, r)
+                dres = np.moveaxis(dres, 3, -1)                                  # (n, m, M, r, L)
+            out.append((cols, mass, coef, res, dres))
         return out
 
-    def residual(self, x):
-        u = np.cumsum(x)
+    def residual(self, x, beta_rows):
+        """Scaled residuals (n, n_res) and their Jacobians in x (n, n_res, L); ``beta_rows`` (n,) the angles."""
+        u = np.cumsum(x, axis=1)
         g = np.exp(u)
-        res = []
-        last = None
-        for cols, A, _ in self._systems(g):
-            if last is None or A is not last[0]:                           # one QR per distinct system
-                last = (A, np.linalg.qr(A)[0])
-            Q = last[1]
-            y = self.wy[cols]
-            if Q.shape[0] == 1:
-                Q0 = Q[0]
-                res.append(y - (Q0 @ (Q0.T @ y.T)).T)
-            else:
-                res.append(y - np.einsum("cmn,cn->cm", Q, np.einsum("cmn,cm->cn", Q, y)))
-        excess = max(0.0, u[-1] - self.log_hi)
-        return np.append(np.concatenate(res).ravel() / self.scale, self.penalty * excess)
+        parts = self._solve(g, beta_rows, True)
+        n, L = g.shape
+        scale = self.scale[beta_rows]
+        r = np.concatenate([res.reshape(n, -1) for *_, res, _ in parts], axis=1) / scale[:, None]
+        Jg = np.concatenate([d.reshape(n, -1, L) for *_, d in parts], axis=1) / scale[:, None, None]
+        # d/dx_i = sum over l >= i of g_l d/dg_l
+        Jx = np.flip(np.cumsum(np.flip(Jg * g[:, None, :], axis=-1), axis=-1), axis=-1)
+        excess = u[:, -1] - self.log_hi
+        r = np.concatenate([r, self.penalty * np.maximum(excess, 0.0)[:, None]], axis=1)
+        Jx = np.concatenate([Jx, np.where(excess > 0, self.penalty, 0.0)[:, None, None] * np.ones((1, 1, L))],
+                            axis=1)
+        return r, Jx
 
-    def coefficients(self, g):
-        """Flattened B2, B1, B0 (8,), G (n_lag, 8) for roots g."""
-        n = g.size
-        B2 = np.zeros(8)
-        B1 = np.zeros(8)
-        B0 = np.zeros(8) if self.B0 is None else self.B0.copy()
-        G = np.zeros((n, 8))
-        for cols, A, mass in self._systems(g):
-            for c in range(cols.start, cols.stop):
-                coef = np.linalg.lstsq(A[(c - cols.start) if A.shape[0] > 1 else 0], self.wy[c], rcond=None)[0]
-                i = 0
-                if mass:
-                    B2[c] = coef[i]
-                    i += 1
-                B1[c] = coef[i]
+    def coefficients(self, g, beta_rows):
+        """Flattened B2, B1, B0 (n, 8), G (n, L, 8) for roots g (n, L) of the phase angles ``beta_rows``."""
+        n, L = g.shape
+        B2, B1 = np.zeros((n, 8)), np.zeros((n, 8))
+        B0 = np.zeros((n, 8)) if self.B0 is None else self.B0[beta_rows].copy()
+        G = np.zeros((n, L, 8))
+        for cols, mass, coef, *_ in self._solve(g, beta_rows, False):
+            c = coef[:, 0] if coef.shape[1] == 1 else coef[..., 0].transpose(0, 2, 1)      # (n, nb, 4)
+            i = 0
+            if mass:
+                B2[:, cols] = c[:, 0]
+                i = 1
+            B1[:, cols] = c[:, i]
+            i += 1
+            if not self.static:
+                B0[:, cols] = c[:, i]
                 i += 1
-                if not self.static:
-                    B0[c] = coef[i]
-                    i += 1
-                G[:, c] = coef[i:]
+            G[:, :, cols] = c[:, i:]
         return B2, B1, B0, G
+
+
+# ------------------------------------------------------------------ batched variable projection
+def bounded_levenberg_marquardt(fun, x0, lower, upper, max_iter=200, xtol=1e-10, ftol=1e-12, fatol=1e-20):
+    """Minimize 0.5 |r(x)|^2 for a batch of small independent problems at once.
+
+    ``fun(x, rows)`` takes the parameters ``x`` (n, p) of the problems ``rows`` and returns their residuals
+    (n, m) and Jacobians (n, m, p). Levenberg-Marquardt with Marquardt's diagonal scaling (Nocedal & Wright,
+    section 10.3); a bound is kept by fixing a variable that sits on it while the gradient pushes it out
+    (projected Newton). One call of ``fun`` per iteration serves every problem still iterating, which is
+    what makes a batch of fits cost about what one does. A problem stops when an accepted step gains less
+    than ``ftol`` of its cost, when its step is below ``xtol``, or when its cost is below ``fatol`` (a
+    residual at round-off: the data are those of a rational function).
+
+    Returns
+    -------
+    x (P, p), cost (P,), iterations (P,), converged (P,) of bool.
+    """
+    x = np.clip(np.array(x0, dtype=float), lower, upper)
+    P, p = x.shape
+    r, J = fun(x, np.arange(P))
+    cost = 0.5 * np.einsum("nm,nm->n", r, r)
+    lam = np.full(P, 1e-3)
+    nu = np.full(P, 2.0)
+    iterations = np.zeros(P, dtype=int)
+    done = np.zeros(P, dtype=bool)
+    eye = np.eye(p)
+    for _ in range(max_iter):
+        rows = np.flatnonzero(~done)
+        if rows.size == 0:
+            break
+        Jr, rr, xr = J[rows], r[rows], x[rows]
+        grad = np.einsum("nmp,nm->np", Jr, rr)
+        H = np.einsum("nmp,nmq->npq", Jr, Jr)
+        # fixed: on a bound with the descent direction leading out of the box
+        fixed = ((xr <= lower) & (grad > 0)) | ((xr >= upper) & (grad < 0))
+        free = ~fixed
+        diag = np.maximum(np.einsum("npp->np", H), 1e-12 * np.maximum(np.einsum("npp->n", H), 1e-300)[:, None])
+        M = (H * (free[:, :, None] & free[:, None, :]) + eye * (lam[rows, None] * diag)[:, :, None]
+             + eye * fixed[:, :, None])
+        step = np.clip(xr - np.linalg.solve(M, (grad * free)[..., None])[..., 0], lower, upper) - xr
+        predicted = -(np.einsum("np,np->n", grad, step) + 0.5 * np.einsum("np,npq,nq->n", step, H, step))
+        r_new, J_new = fun(xr + step, rows)
+        cost_new = 0.5 * np.einsum("nm,nm->n", r_new, r_new)
+        iterations[rows] += 1
+        actual = cost[rows] - cost_new
+        ratio = actual / np.maximum(predicted, 1e-300)
+        better = actual > 0
+        take = rows[better]
+        x[take], r[take], J[take], cost[take] = xr[better] + step[better], r_new[better], J_new[better], cost_new[better]
+        # Nielsen's update of the damping (Madsen, Nielsen & Tingleff 2004, section 3.2)
+        lam[rows] = np.where(better, lam[rows] * np.maximum(1.0 / 3.0, 1.0 - (2.0 * np.clip(ratio, 0, 1) - 1.0) ** 3),
+                             lam[rows] * nu[rows])
+        nu[rows] = np.where(better, 2.0, 2.0 * nu[rows])
+        small_gain = better & (actual <= ftol * cost[rows] + 1e-300) & (ratio > 0.25)
+        small_step = np.abs(step).max(axis=1) <= xtol * (xtol + np.abs(xr).max(axis=1))
+        done[rows] = small_gain | (small_step & better) | (cost[rows] <= fatol) | (lam[rows] > 1e16)
+    return x, cost, iterations, done
 
 
 def _starts(n, lo, hi, k_max):
@@ -243,9 +314,10 @@ def least_squares_fit(k, data, lags, weights, tilde_mass, static, g_bounds, g_in
 
     Variable projection: for given roots the B's and G's of all eight fitted
     functions (four types, mean and tilde part) follow from linear least
-    squares; the roots, optimized in log g within ``g_bounds``
-    (scipy.optimize.least_squares, bounded trust region), minimize the
-    weighted residual of the projection.
+    squares; the roots, optimized in log g within ``g_bounds`` (a bounded
+    Levenberg-Marquardt run on all phase angles and starting points at once,
+    with Golub and Pereyra's Jacobian), minimize the weighted residual of the
+    projection; per phase angle the best start is kept.
 
     Parameters
     ----------
@@ -265,32 +337,26 @@ def least_squares_fit(k, data, lags, weights, tilde_mass, static, g_bounds, g_in
     if xl + (lags - 1) * dx >= xh:
         raise ValueError(f"g_bounds {tuple(g_bounds)} cannot hold {lags} lag roots at least a factor "
                          f"{ratio:g} apart; widen g_bounds or lower root_ratio")
-    k_max = float(k.max())
-    out = {name: [] for name in ("B2", "B1", "B0", "G", "g")}
-    reports = []
+    # every phase angle from every start in one batch
+    starts = _starts(lags, lo, hi, float(k.max()))
+    beta_of, x0 = [], []
     for b in range(n_beta):
-        vp = _VarPro(k, data[b], weights, tilde_mass, static, xh)
-        starts = _starts(lags, lo, hi, k_max) if g_init is None else [g_init[b]]
-        best = None
-        for g0 in starts:
+        for g0 in (starts if g_init is None else [g_init[b]] + starts):
             u0 = np.log(np.sort(g0))
-            x0 = np.clip(np.r_[u0[0], np.diff(u0)], lower, upper)
-            x0 = np.minimum(np.maximum(x0, lower + 1e-9), upper - 1e-9)
-            sol = optimize.least_squares(vp.residual, x0, bounds=(lower, upper), method="trf",
-                                         xtol=1e-10, ftol=1e-12, gtol=1e-12, max_nfev=200)
-            if best is None or sol.cost < best.cost:
-                best = sol
-        g = vp.roots(best.x)
-        B2, B1, B0, G = vp.coefficients(g)
-        for name, value in zip(("B2", "B1", "B0", "G", "g"), (B2, B1, B0, G, g)):
-            out[name].append(value)
-        u = np.log(g)
-        reports.append({"cost": float(best.cost), "nfev": int(best.nfev), "status": int(best.status),
-                        "root_at_bound": bool(u[0] <= xl + 1e-6 or u[-1] >= xh - 1e-6),
-                        "roots_at_min_ratio": bool(np.any(np.diff(u) <= dx + 1e-6))})
-    result = {name: np.array(value) for name, value in out.items()}
-    result["reports"] = reports
-    return result
+            beta_of.append(b)
+            x0.append(np.minimum(np.maximum(np.r_[u0[0], np.diff(u0)], lower + 1e-9), upper - 1e-9))
+    beta_of = np.array(beta_of)
+    vp = _VarPro(k, data, weights, tilde_mass, static, xh)
+    x, cost, nit, converged = bounded_levenberg_marquardt(lambda x, rows: vp.residual(x, beta_of[rows]),
+                                                          np.array(x0), lower, upper)
+    best = np.array([np.flatnonzero(beta_of == b)[np.argmin(cost[beta_of == b])] for b in range(n_beta)])
+    g = np.exp(np.cumsum(x[best], axis=1))
+    B2, B1, B0, G = vp.coefficients(g, np.arange(n_beta))
+    u = np.log(g)
+    reports = [{"cost": float(cost[i]), "iterations": int(nit[i]), "converged": bool(converged[i]),
+                "root_at_bound": bool(u[b, 0] <= xl + 1e-6 or u[b, -1] >= xh - 1e-6),
+                "roots_at_min_ratio": bool(np.any(np.diff(u[b]) <= dx + 1e-6))} for b, i in enumerate(best)]
+    return {"B2": B2, "B1": B1, "B0": B0, "G": G, "g": g, "reports": reports}
 
 
 # ------------------------------------------------------------------ three-point (Appendix A)

@@ -337,8 +337,8 @@ def fit_near(aero, beta, k, axis=0.0, lags=3, ratio=1.3, margin=0.25, n_k=21, **
     from .transient import fit_transient
     lo, hi = resonance_window(aero, beta, k, ratio=ratio, margin=margin)
     if "g_init" not in options:
-        # one start spread about the window (the multi-start of fit_transient is for the whole 0..k_max
-        # range; about k it finds the same roots, five times faster)
+        # a start spread about the window, tried first beside fit_transient's multi-start (which is
+        # laid out for a whole 0..k_max range)
         options["g_init"] = np.geomspace(0.3 * k, 3.0 * k, lags) if lags > 1 else np.array([k])
     fit = fit_transient(aero, beta, axis=axis, method="least-squares", lags=lags, k_min=lo, k_max=hi, n_k=n_k,
                         exact_static=(lo == 0.0), **options)

@@ -588,7 +588,8 @@ def fit_transient(aero, beta, axis=0.0, method="least-squares", *, lags=None, k_
         (least-squares) Smallest ratio of neighbouring roots, default 1.2
         (coalescing roots fit a double pole with huge residues of opposite sign).
     g_init : array_like, shape (lags,) or (n, lags), optional
-        (least-squares) Starting roots instead of the built-in multi-start.
+        (least-squares) Starting roots, tried beside the built-in multi-start
+        (the lowest residual is kept, so a good guess can only help).
     k_points : (0, k1, k2)
         (three-point) Fit points; default (0, .1, 1) as the thesis.
     g0 : float or array_like, optional
@@ -649,7 +650,9 @@ def fit_transient(aero, beta, axis=0.0, method="least-squares", *, lags=None, k_
     eight fitted functions follow from one linear least-squares problem in the
     real and imaginary parts at s = ik; the roots, in log g, kept in
     ``g_bounds`` and ``root_ratio`` apart, minimize the weighted residual of
-    that projection (``scipy.optimize.least_squares``, a few starting points).
+    that projection: a bounded Levenberg-Marquardt with Golub and Pereyra's
+    Jacobian, run on every phase angle from four starting points at once (one
+    batched linear-algebra call per iteration), the best start kept.
     For the thesis's cascade (s/c = 1, stagger 45 deg, midchord, N = 9,
     0 <= k <= 1) the largest error is about 6e-3 with one lag, 8e-4 with two
     and 3e-4 with three (``benchmarks/fits.py``), against 1.7e-2 for the

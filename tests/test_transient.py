@@ -446,6 +446,82 @@ def test_least_squares_recovers_a_two_lag_model():
     assert np.allclose(free.B0, truth.B0, atol=1e-6)
 
 
+def _thesis_projection(cascade45, weights=None):
+    """The variable projection of the thesis case's default fit: grid, data and the problem object."""
+    from rotor_ss import _fitting
+    k = np.linspace(0.0, 1.0, 41)
+    data = _fitting.flatten_parts(*_fitting.sample_standing_wave(cascade45, k, N9, 0.5))
+    w = np.ones((k.size, 8)) if weights is None else weights
+    return _fitting, k, data, _fitting._VarPro(k, data, w, True, True, np.log(10.0))
+
+
+@pytest.mark.parametrize("uniform", [True, False], ids=["shared weights", "weights per type"])
+def test_variable_projection_jacobian_is_the_derivative_of_the_residual(cascade45, uniform):
+    """Golub and Pereyra's Jacobian of the projected residual (docs/theory.md, the least-squares fit)
+    against central differences, for the shared design of the default weights and for one design per type."""
+    rng = np.random.default_rng(3)
+    weights = None if uniform else rng.uniform(0.5, 2.0, (41, 8))
+    _, _, _, vp = _thesis_projection(cascade45, weights)
+    x = np.array([[np.log(0.15), 0.4, 1.1], [np.log(0.05), 0.9, 0.7]])
+    rows = np.array([1, 3])
+    r, J = vp.residual(x, rows)
+    h = 1e-6
+    for i in range(3):
+        e = np.zeros(3)
+        e[i] = h
+        fd = (vp.residual(x + e, rows)[0] - vp.residual(x - e, rows)[0]) / (2 * h)
+        assert np.allclose(J[..., i], fd, rtol=1e-5, atol=1e-7 * np.abs(J).max()), i
+
+
+def test_least_squares_roots_are_a_minimum_an_independent_optimizer_cannot_improve(cascade45):
+    """The batched Levenberg-Marquardt answer is converged: scipy's trust-region least squares
+    (finite-difference Jacobian), started from it, lowers no phase angle's cost by more than 1e-6 of it,
+    and its cost is the projection's residual at the fitted roots."""
+    from scipy import optimize
+    _fitting, k, data, vp = _thesis_projection(cascade45)
+    flat = _fitting.least_squares_fit(k, data, 3, np.ones((k.size, 8)), True, True, (0.01, 10.0))
+    lower = np.r_[np.log(0.01), np.full(2, np.log(1.2))]
+    upper = np.r_[np.log(10.0), np.full(2, np.log(1000.0))]
+    for b, report in enumerate(flat["reports"]):
+        u = np.log(flat["g"][b])
+        x = np.clip(np.r_[u[0], np.diff(u)], lower, upper)
+        fun = lambda z, b=b: vp.residual(z[None], np.array([b]))[0][0]     # noqa: E731
+        assert 0.5 * np.sum(fun(x) ** 2) == pytest.approx(report["cost"], rel=1e-9, abs=1e-30)
+        polished = optimize.least_squares(fun, x, bounds=(lower, upper), method="trf", xtol=1e-14, ftol=1e-14,
+                                          gtol=1e-14)
+        assert polished.cost >= report["cost"] * (1 - 1e-6) - 1e-20, b
+        assert report["converged"], b
+
+
+def test_batched_levenberg_marquardt_matches_scipy_on_a_bounded_problem():
+    """The optimizer itself on a problem with a known answer: exponential decay rates fitted to noisy data,
+    one rate bounded away from its unconstrained optimum (the bound is active), batch of three problems."""
+    from scipy import optimize
+    from rotor_ss._fitting import bounded_levenberg_marquardt
+    t = np.linspace(0, 4, 40)
+    rng = np.random.default_rng(11)
+    ys = [np.exp(-a * t) + 0.5 * np.exp(-c * t) + 1e-3 * rng.standard_normal(t.size)
+          for a, c in ((0.5, 2.0), (0.8, 3.0), (0.6, 2.2))]
+    lower, upper = np.array([0.0, 0.0]), np.array([5.0, 2.5])     # the second problem wants c = 3 > 2.5
+
+    def res(x, y):
+        return np.exp(-x[0] * t) + 0.5 * np.exp(-x[1] * t) - y
+
+    def fun(x, rows):
+        r = np.stack([res(x[i], ys[j]) for i, j in enumerate(rows)])
+        J = np.stack([np.stack([-t * np.exp(-x[i, 0] * t), -0.5 * t * np.exp(-x[i, 1] * t)], axis=-1)
+                      for i in range(len(rows))])
+        return r, J
+
+    x, cost, iterations, converged = bounded_levenberg_marquardt(fun, np.full((3, 2), [1.0, 1.2]), lower, upper)
+    assert np.all(converged) and np.all(iterations < 200)
+    for i, y in enumerate(ys):
+        ref = optimize.least_squares(res, [1.0, 1.2], args=(y,), bounds=(lower, upper), xtol=1e-14, ftol=1e-14)
+        assert cost[i] == pytest.approx(ref.cost, rel=1e-8)
+        assert np.allclose(x[i], ref.x, rtol=1e-5, atol=1e-8)
+    assert x[1, 1] == upper[1]
+
+
 def test_least_squares_options(cascade45):
     """Weights, k grid, tilde_mass and g_init are honoured."""
     k = np.linspace(0, 1, 21)
