@@ -100,12 +100,22 @@ def result(name, job=None):
     return _futures[name].result()
 
 
+_finished = []
+
+
+def finished():
+    """(name, Done) of the jobs that finished, in submission order (kept past ``shutdown`` for the summary)."""
+    return _finished or [(name, f.result()) for name, f in _futures.items() if f.done() and not f.cancelled()
+                         and f.exception() is None]
+
+
 def shutdown():
     """Drop queued jobs, wait for a running one, remove the folders."""
     global _pool, _root
     if _pool is not None:
         _pool.shutdown(wait=True, cancel_futures=True)
         _pool = None
+    _finished[:] = finished()
     _futures.clear()
     if _root is not None:
         shutil.rmtree(_root, ignore_errors=True)

@@ -47,6 +47,17 @@ def pytest_collection_finish(session):
             background.submit(name, job)
 
 
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    """With -v: what each background job cost (the suite's time budget is shared with them)."""
+    if config.option.verbose > 0:
+        jobs = background.finished()
+        if jobs:
+            terminalreporter.section("background jobs")
+            for name, done in jobs:
+                terminalreporter.write_line(f"{done.cpu_seconds:7.1f} s CPU {done.seconds:7.1f} s wall  {name}")
+            terminalreporter.write_line(f"{sum(d.cpu_seconds for _, d in jobs):7.1f} s CPU in all")
+
+
 def pytest_sessionfinish(session):
     background.shutdown()
 

@@ -543,6 +543,9 @@ def test_atomic_directory_all_or_nothing(tmp_path, monkeypatch):
 
 _SIGNAL_DRIVER = """
 import json, os, pathlib, signal, subprocess, sys, time
+# a shell that started the suite in the background set SIGINT to ignored, and children inherit that (the CLI
+# then rightly leaves Ctrl-C alone); a handler here is reset to the default in the children
+signal.signal(signal.SIGINT, signal.default_int_handler)
 base = pathlib.Path(sys.argv[1])
 code = "import sys; from rotor_ss.app import cli; sys.exit(cli.main(sys.argv[1:]))"
 env = dict(os.environ, MPLBACKEND="Agg", ROTOR_SS_PROGRESS="0")

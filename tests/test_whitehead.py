@@ -342,3 +342,18 @@ def test_one_cascade_shared_by_threads_gives_the_serial_coefficients():
     fresh = rs.WhiteheadCascade(0.8, 30.0)
     want = [fresh.coefficients(k, b, axis=0.5) for b in np.tile(betas, 3)]
     assert all(np.array_equal(g, w) for g, w in zip(got, want))
+
+
+def test_the_blade_matrix_kept_for_all_cascades_changes_no_coefficient():
+    """The blade's own collocation matrix depends on k and the resolution only, so it is kept across phase
+    angles and cascades (module cache, read-only): a solve with the cache emptied first gives bit for bit
+    what a solve that found another geometry's matrices there gives."""
+    from rotor_ss.aero import whitehead
+    k = np.linspace(0.0, 1.0, 9)
+    betas = np.deg2rad([0.0, 40.0, -120.0])
+    rs.WhiteheadCascade(2.0, -20.0).coefficients(k[:, None], betas[None])          # fills the cache
+    warm = rs.WhiteheadCascade(0.7, 50.0).coefficients(k[:, None], betas[None], axis=0.4)
+    whitehead._BLADE.clear()
+    cold = rs.WhiteheadCascade(0.7, 50.0).coefficients(k[:, None], betas[None], axis=0.4)
+    assert np.array_equal(warm, cold)
+    assert whitehead._BLADE and not any(m.flags.writeable for m in whitehead._BLADE.values())

@@ -558,21 +558,12 @@ class WhiteheadCascade:
         nk = k.size
         zeta = grid.zeta                                           # (n, q)
         basis = grid.basis_q
-
-        # --- the blade itself: 1/zeta (exact), A(zeta) log|zeta| (exact), B(zeta) (midpoint)
-        mat = np.broadcast_to(grid.iso.astype(complex), (nk, n, n)).copy()
         # below K_TINY the k -> 0+ limit is used (the difference is O(k log k)); it keeps 1/(ik) finite
         pos = k > K_TINY
+        mat = _blade_matrix(grid, k).copy()
         if np.any(pos):
-            kp = k[pos][:, None, None]
-            e_t = np.exp(1j * k[pos][:, None] * grid.xq[None, :])                # e^{ikt}, (nk, q)
-            e_x = np.exp(-1j * k[pos][:, None] * grid.xc[None, :])               # e^{-ikx}, (nk, n)
-            e_zeta = e_x[:, :, None] * e_t[:, None, :]                            # e^{-ik(x - t)}
-            logpart = _real_matmul(grid.log_map, e_t[:, :, None] * basis[None])
-            mat[pos] += (1j * kp / TWO_PI) * e_x[:, :, None] * logpart
-            si, ci = special.sici(kp * grid.abs_zeta[None])
-            bker = -1j * kp * e_zeta * (ci - grid.log_abs_zeta[None] + 1j * (0.5 * np.pi + grid.sign_zeta[None] * si))
-            mat[pos] -= (grid.wq / TWO_PI) * _stacked_times_real(bker, basis)
+            e_zeta = (np.exp(-1j * k[pos][:, None] * grid.xc[None, :])[:, :, None]
+                      * np.exp(1j * k[pos][:, None] * grid.xq[None, :])[:, None, :])   # e^{-ik(x - t)}
         # --- the other blades: L_row(zeta) = r(zeta) - i k e^{-ik zeta} [T + int_{-2}^zeta e^{ikv} r(v) dv]
         lrow = np.broadcast_to(r_zeta, (nk, n, zeta.shape[1])).copy()
         if np.any(pos):
@@ -723,6 +714,45 @@ class WhiteheadCascade:
         k, beta, eta = prepare_arguments(k, beta, axis)
         out = self._loads(k, beta, "gust")[..., 2]
         return transfer_gust_axis(out, eta, 0.0)
+
+
+_BLADE_BYTES = 2 ** 26     # the blade's own matrices kept (all cascades), oldest dropped first
+_BLADE = {}
+_BLADE_LOCK = threading.Lock()
+
+
+def _blade_matrix(grid, k):
+    """The blade's own part of the collocation matrix for a block of k on ``grid``: (nk, n, n), read-only.
+
+    1/zeta (exact), A(zeta) log|zeta| (exact), B(zeta) (midpoint). It depends on the resolution and k
+    alone, not on the geometry or beta, so every phase angle of a cascade, and every cascade of a map
+    on the same k grid, shares it (kept by (n, k); a fit's nine angles solved it nine times before).
+    """
+    key = (grid.n, k.tobytes())
+    with _BLADE_LOCK:
+        hit = _BLADE.pop(key, None)
+        if hit is not None:
+            _BLADE[key] = hit                                         # most recent last
+            return hit
+    n, nk, basis = grid.n, k.size, grid.basis_q
+    mat = np.broadcast_to(grid.iso.astype(complex), (nk, n, n)).copy()
+    pos = k > K_TINY
+    if np.any(pos):
+        kp = k[pos][:, None, None]
+        e_t = np.exp(1j * k[pos][:, None] * grid.xq[None, :])                # e^{ikt}, (nk, q)
+        e_x = np.exp(-1j * k[pos][:, None] * grid.xc[None, :])               # e^{-ikx}, (nk, n)
+        e_zeta = e_x[:, :, None] * e_t[:, None, :]                            # e^{-ik(x - t)}
+        logpart = _real_matmul(grid.log_map, e_t[:, :, None] * basis[None])
+        mat[pos] += (1j * kp / TWO_PI) * e_x[:, :, None] * logpart
+        si, ci = special.sici(kp * grid.abs_zeta[None])
+        bker = -1j * kp * e_zeta * (ci - grid.log_abs_zeta[None] + 1j * (0.5 * np.pi + grid.sign_zeta[None] * si))
+        mat[pos] -= (grid.wq / TWO_PI) * _stacked_times_real(bker, basis)
+    mat.setflags(write=False)
+    with _BLADE_LOCK:
+        _BLADE[key] = mat
+        while len(_BLADE) > 1 and sum(a.nbytes for a in _BLADE.values()) > _BLADE_BYTES:
+            _BLADE.pop(next(iter(_BLADE)))
+    return mat
 
 
 def _isolated_loads(k):
