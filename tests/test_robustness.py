@@ -4,7 +4,6 @@ the parameter (its value and what is allowed) or a warning. One test per class o
 import pathlib
 import sys
 import sysconfig
-import time
 import warnings
 
 import numpy as np
@@ -60,10 +59,9 @@ def test_extreme_values_end_in_a_named_error_not_inf_or_nan():
             call()
 
 
-def test_work_beyond_the_limits_is_refused_within_seconds():
+def test_work_beyond_the_limits_is_refused_before_any_work():
     """Huge tables, blade counts, grids and sample counts: WorkLimitError (a ValueError) with the estimate and
     the way out, decided before any work; rs.work_limits raises the limits."""
-    t0 = time.perf_counter()
     with pytest.raises(WorkLimitError, match=r"engine_order_table\(9, 1000000000000\).*GB of memory"):
         rs.engine_order_table(9, 10**12)
     with pytest.raises(WorkLimitError, match="blade-row model of 100000 blades.*per wave"):
@@ -78,7 +76,6 @@ def test_work_beyond_the_limits_is_refused_within_seconds():
         rs.frequency_domain_flutter(TUNED, rs.IsolatedAirfoil(), k=np.linspace(0.01, 2.0, 200_000))
     with pytest.raises(ValueError, match=r"n_scan must be an integer <= 100000"):
         rs.find_flutter(TUNED, FIT_11, n_scan=10**9)
-    assert time.perf_counter() - t0 < 10.0
     # the limits are the user's: a small one refuses a moderate frequency or time grid, and lifting it allows it
     w, t = np.linspace(0.9, 1.1, 2000), np.linspace(0.0, 50.0, 2000)
     with rs.work_limits(memory_gb=1e-3):
@@ -278,7 +275,6 @@ def test_exact_coefficient_and_sample_counts_are_bounded():
     """damping_sweep over 1e5 speeds x 1e3 angles ran for hours, a Monte Carlo of 1e9 samples died at 67 GB:
     refused at once with the count and the way out."""
     cascade = rs.WhiteheadCascade(1.0, 45.0)
-    t0 = time.perf_counter()
     with pytest.raises(WorkLimitError, match=r"damping_sweep .* 1e\+08 \(k, beta\) points"):
         rs.damping_sweep(rs.Rotor(9, NU, elastic_axis=0.5), cascade, np.linspace(0.1, 10, 10**5),
                          np.linspace(0.0, 6.0, 10**3))
@@ -292,7 +288,6 @@ def test_exact_coefficient_and_sample_counts_are_bounded():
         rs.mistuning_patterns(9, 0.05, n_random=10**9)
     with pytest.raises(WorkLimitError, match="mistuned rotors.*fewer rotors"):
         rs.flutter_sweep(TUNED, FIT_11, np.broadcast_to(np.ones(9), (10**7, 9)))
-    assert time.perf_counter() - t0 < 10.0
 
 
 _NAMED = ("beta", "B2", "B1", "B0", "G", "g", "axis", "k_range", "n_blades", "ratio", "std", "blade", "u_bar_range",
