@@ -250,7 +250,7 @@ def _fit_angles(rotor):
 # ------------------------------------------------------------------ constant Mach number
 def mach_flutter(rotor, aero, mach=None, method="frequency-domain", u_bar_range=(0.0, np.inf),
                  k_range=(0.02, 2.0), n_k=120, k_guess=None, lags=3, ratio=1.3, margin=0.25, n_k_fit=21,
-                 seed=None):
+                 seed=None, k=None):
     """Flutter of a rotor at a constant Mach number, from exact coefficients or from a StateSpace fit.
 
     Parameters
@@ -271,6 +271,11 @@ def mach_flutter(rotor, aero, mach=None, method="frequency-domain", u_bar_range=
         Frequency-domain search (as :func:`rotor_ss.frequency_domain_flutter`): its k grid is ``n_k``
         log-spaced points over ``k_range`` closing in on every acoustic resonance of the rotor's waves
         (:func:`rotor_ss.resonance_refined_grid`), where narrow bands of negative damping live.
+    k : array_like, optional
+        The frequency-domain search's grid itself, increasing reduced frequencies > 0, used as given
+        (the ``k`` of :func:`rotor_ss.frequency_domain_flutter` and :func:`rotor_ss.flutter_map`);
+        instead of ``k_range`` and ``n_k``, so giving both is a TypeError. A grid that does not close in
+        on the resonances can step over a narrow bubble.
     k_guess : float, optional
         State space: the reduced frequency to fit around (default: that of the lowest onset of the
         frequency-domain route that lies at least ``margin`` from every acoustic resonance; lower
@@ -294,9 +299,13 @@ def mach_flutter(rotor, aero, mach=None, method="frequency-domain", u_bar_range=
     if seed is not None and not (isinstance(seed, FlutterResult) and seed.method == "frequency-domain"):
         raise TypeError(f"seed must be a frequency-domain FlutterResult of the same rotor and Mach number (from "
                         f"mach_flutter(..., method='frequency-domain')); got {type(seed).__name__}")
+    if k is not None and (k_range != (0.02, 2.0) or n_k != 120):
+        raise TypeError("mach_flutter: give the k grid either as k or as k_range and n_k, not both; got "
+                        f"k and k_range={k_range!r}, n_k={n_k!r}")
     if method == "frequency-domain" or k_guess is None:
+        grid = _grid(rotor, model, k_range, n_k) if k is None else k      # frequency_domain_flutter checks k
         exact = seed if seed is not None else frequency_domain_flutter(rotor, model, u_bar_range=u_bar_range,
-                                                                       k=_grid(rotor, model, k_range, n_k))
+                                                                       k=grid)
         if method == "frequency-domain":
             return _promote(exact, mach, model)
         if not exact.found:
@@ -421,7 +430,9 @@ def operating_line_flutter(rotor, aero, frequency_mach, method="frequency-domain
         Tolerance on u_bar of the crossing.
     k_range, n_k
         Frequency-domain route: the k method's range and grid at each Mach number (refined onto every
-        resonance, as :func:`mach_flutter`).
+        resonance, as :func:`mach_flutter`). There is no fixed ``k`` grid here, unlike
+        :func:`mach_flutter`: the resonances move with the Mach number along the line, so the grid is
+        made anew at every point.
     lags, ratio, margin, n_k_fit
         State-space route: the windowed fit at each point (:func:`rotor_ss.fit_near`).
 

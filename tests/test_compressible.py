@@ -224,6 +224,10 @@ def test_bad_input_names_the_parameter(subsonic45):
         rs.mach_flutter(rotor, subsonic45, True)
     with pytest.raises(ValueError, match="method"):
         rs.mach_flutter(rotor, subsonic45, 0.5, method="p-k")
+    with pytest.raises(TypeError, match="either as k or as k_range and n_k"):
+        rs.mach_flutter(rotor, subsonic45, 0.5, k=np.linspace(0.1, 1.0, 8), n_k=20)
+    with pytest.raises(ValueError, match=r"\bk\b"):
+        rs.mach_flutter(rotor, subsonic45, 0.5, k=[0.0, 0.2, 0.3])
     with pytest.raises(TypeError, match="aero"):
         rs.aero_at_mach(object(), 0.5)
     with pytest.raises(ValueError, match="mach_max"):
@@ -262,3 +266,16 @@ def test_unstable_ranges_from_neutral_points():
     assert unstable_ranges(pts[:2] + pts[4:]) == [(0.8, 0.9), (1.0, 1.1)]
     notes = _unpaired_restabilizations(pts)
     assert len(notes) == 1 and "u_bar = 2" in notes[0] and "no onset" in notes[0]
+
+
+def test_mach_flutter_takes_the_k_grid_of_frequency_domain_flutter(subsonic45):
+    """One vocabulary (issue 13): ``k`` is the frequency-domain grid in mach_flutter as in
+    frequency_domain_flutter and flutter_map; the same grid gives the same flutter point."""
+    rotor = rs.Rotor(3, NU, elastic_axis=0.5)
+    k = rs.resonance_refined_grid(subsonic45, rs.traveling_wave_angles(3), (0.05, 1.5), 40)
+    via_mach = rs.mach_flutter(rotor, subsonic45, 0.5, k=k)
+    direct = rs.frequency_domain_flutter(rotor, subsonic45, k=k)
+    assert via_mach.found and direct.found
+    for name in ("u_bar", "k", "nodal_diameter", "direction"):
+        assert getattr(via_mach, name) == getattr(direct, name), name
+    assert via_mach.mach == 0.5
