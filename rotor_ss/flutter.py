@@ -463,13 +463,34 @@ def stability_locus(rotor, fit, u_bar_values, include_lags=True, name=None):
 # -------------------------------------------------------------- find flutter
 
 
+def block_eigenvalues(cm):
+    """Eigenvalues of stacked state matrices (3-32)-(3-34) of tuned rotors, nodal diameter by nodal diameter.
+
+    A tuned rotor's state matrix is block diagonal in its nodal diameters (thesis (3-15)-(3-21),
+    ``CascadeMatrices.nodal_diameter_states``): the eigenvalues of the blocks are those of the matrix, at
+    about 1/N^2 of the work (a twentieth for N = 9, a thousandth for N = 41). Blocks of one size are solved
+    in one batched call. Returns ``eigenvalues(A)`` for the ``eigenvalues=`` of
+    :func:`state_space_crossings`.
+    """
+    by_size = {}
+    for idx in cm.nodal_diameter_states().values():
+        by_size.setdefault(idx.size, []).append(idx)
+    groups = [np.stack(v) for v in by_size.values()]
+
+    def eigenvalues(A):
+        parts = [np.linalg.eigvals(A[..., idx[:, :, None], idx[:, None, :]]).reshape(A.shape[:-2] + (-1,))
+                 for idx in groups]
+        return np.concatenate(parts, axis=-1)
+    return eigenvalues
+
+
 def state_space_crossings(cm, grid, structure=None, xtol=1e-10, eigenvalues=None):
     """The crossing kernel on the eigenvalues of blade-row models over a u_bar grid (docs/theory.md (K1)).
 
     Growth rate Re p above round-off (:func:`rotor_ss._crossings.round_off`), speed u_bar itself; one case per rotor
     (``structure`` of many rotors in these coordinates, or the model's own). ``eigenvalues(A)`` computes the
-    eigenvalues of stacked state matrices (default ``numpy.linalg.eigvals``; a flutter map solves tuned rotors
-    nodal diameter by nodal diameter).
+    eigenvalues of stacked state matrices (default ``numpy.linalg.eigvals``; tuned rotors are solved nodal
+    diameter by nodal diameter, :func:`block_eigenvalues`).
 
     Returns
     -------
@@ -567,7 +588,8 @@ def find_flutter(rotor, fit, u_bar_range=(0.0, 10.0), n_scan=41, xtol=1e-10, war
     cm = cascade_matrices(rotor, fit)
     start = max(lo, 1e-3 * hi)
     grid = np.linspace(start, hi, n_scan)
-    scan = state_space_crossings(cm, grid, xtol=xtol)
+    scan = state_space_crossings(cm, grid, xtol=xtol,
+                                 eigenvalues=block_eigenvalues(cm) if rotor.is_tuned else None)
     unstable_start = bool(scan["unstable_at_start"][0].any())
     if unstable_start:
         _start_warning(cm, grid, scan)

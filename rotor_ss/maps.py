@@ -50,7 +50,7 @@ from ._frozen import ReadOnly
 from ._validate import aero_model, check_rotor, check_u_bar_range, integer, k_grid, positive_scalar, real_array
 from ._warnings import RotorSSWarning
 from .aero.notation import transfer_axis
-from .flutter import flutter_mode, frequency_domain_flutter, state_space_crossings
+from .flutter import block_eigenvalues, flutter_mode, frequency_domain_flutter, state_space_crossings
 from .model import cascade_matrices
 from .multiblade import interblade_phase_angles, traveling_wave_angles
 from .rotor import Rotor
@@ -286,30 +286,11 @@ def _least_stable_exact(rotor, aero, eta, u_design, iterations=60):
 _BLOCK = 32          # rotors per batched crossing search (keeps the stacked state matrices near 20 MB for N = 9)
 
 
-def _block_eigenvalues(groups):
-    """Eigenvalues of stacked state matrices (3-32)-(3-34) of tuned rotors, block by block.
-
-    A tuned rotor's state matrix is block diagonal in its nodal diameters (thesis (3-15)-(3-21),
-    ``CascadeMatrices.nodal_diameter_states``): the eigenvalues of the blocks are the eigenvalues of the
-    matrix, at a twentieth of the work for N = 9. Blocks of one size are solved in one batched call.
-    """
-    def eigenvalues(A):
-        parts = [np.linalg.eigvals(A[..., idx[:, :, None], idx[:, None, :]]).reshape(A.shape[:-2] + (-1,))
-                 for idx in groups]
-        return np.concatenate(parts, axis=-1)
-    return eigenvalues
-
-
 def _crossings(cm, grid, structure, xtol, tuned):
     """The crossing kernel (docs/theory.md (K1)) on the eigenvalues of many rotors sharing one fit:
     :func:`rotor_ss.flutter.state_space_crossings`, tuned rotors solved nodal diameter by nodal diameter."""
-    eigenvalues = None
-    if tuned:
-        by_size = {}
-        for idx in cm.nodal_diameter_states().values():
-            by_size.setdefault(idx.size, []).append(idx)
-        eigenvalues = _block_eigenvalues([np.stack(v) for v in by_size.values()])
-    return state_space_crossings(cm, grid, structure=structure, xtol=xtol, eigenvalues=eigenvalues)
+    return state_space_crossings(cm, grid, structure=structure, xtol=xtol,
+                                 eigenvalues=block_eigenvalues(cm) if tuned else None)
 
 
 def _state_space_points(rotors, fit, spec):

@@ -616,3 +616,24 @@ def test_one_result_type_the_same_fields_and_values_from_every_route(stagger, di
     other = traveling_wave_points(-stagger).critical
     assert other.u_bar == pytest.approx(tw.u_bar, rel=1e-10)
     assert other.interblade_phase == pytest.approx(-tw.interblade_phase, abs=1e-12)
+
+
+@pytest.mark.parametrize("n_blades", [8, 9])
+def test_tuned_rotors_solved_by_nodal_diameter_blocks_match_the_full_state_matrix(n_blades):
+    """find_flutter solves a tuned rotor nodal diameter by nodal diameter (the state matrix is block diagonal,
+    thesis (3-15)-(3-21)); the crossing kernel on the full matrix's eigenvalues finds the same onset (odd N, and
+    even N with its standing N/2 wave), and the blocks' eigenvalues are the full matrix's."""
+    from rotor_ss.flutter import block_eigenvalues, state_space_crossings
+    from rotor_ss.model import cascade_matrices
+    rotor = rs.Rotor(n_blades, NU, elastic_axis=0.5)
+    fit = rs.fit_transient(CASCADE45, rs.interblade_phase_angles(n_blades), axis=0.5, method="three-point")
+    res = rs.find_flutter(rotor, fit)
+    cm = cascade_matrices(rotor, fit)
+    grid = np.linspace(0.01, 10.0, 41)
+    full = state_space_crossings(cm, grid)["crossings"]
+    onset = full["x"][full["onset"]].min()
+    assert res.found and res.u_bar == pytest.approx(onset, rel=1e-9)
+    A = cm.state_matrix(np.array([0.5, res.u_bar]))
+    blocks = np.sort_complex(block_eigenvalues(cm)(A))
+    whole = np.sort_complex(np.linalg.eigvals(A))
+    assert np.allclose(blocks, whole, atol=1e-9)
