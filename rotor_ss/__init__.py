@@ -19,7 +19,7 @@ from ._warnings import (AcousticResonanceWarning, ConvergenceWarning, FitRangeWa
 from ._validate import WorkLimitError, work_limits
 from .aero import *  # noqa: F401,F403
 from .aero import __all__ as _aero_all
-from .transient import (JONES_THEODORSEN, THESIS_THEODORSEN, TransientAero, fit_transient,
+from .transient import (JONES_THEODORSEN, THESIS_THEODORSEN, TransientAero, fit_transient, fit_transient_many,
                         transient_from_rational_theodorsen)
 from . import multiblade, rotor, model, flutter, response, travelingwave, mistuning
 from .multiblade import *  # noqa: F401,F403
@@ -44,7 +44,7 @@ from .gust_transient import *  # noqa: F401,F403
 __version__ = "0.1.0"
 
 __all__ = (["AcousticResonanceWarning", "ConvergenceWarning", "FitRangeWarning", "QuasiSteadyWarning",
-            "RotorSSWarning", "UnitWarning", "WorkLimitError", "work_limits", "TransientAero", "fit_transient",
+            "RotorSSWarning", "UnitWarning", "WorkLimitError", "work_limits", "TransientAero", "fit_transient", "fit_transient_many",
             "transient_from_rational_theodorsen", "JONES_THEODORSEN", "THESIS_THEODORSEN"]
            + list(_aero_all) + multiblade.__all__ + rotor.__all__ + model.__all__ + flutter.__all__
            + response.__all__ + travelingwave.__all__ + mistuning.__all__ + influence.__all__ + disk.__all__

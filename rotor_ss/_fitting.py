@@ -157,15 +157,19 @@ class _VarPro:
         w = np.concatenate([weights, weights], axis=0)                          # (2 n_k, 8): Re rows, Im rows
         wy = w[None] * np.concatenate([data.real, data.imag], axis=1)          # (n_beta, 2 n_k, 8)
         self.scale = np.maximum(np.sqrt(np.sum(wy ** 2, axis=(1, 2))), 1e-300)
-        # the mean and the tilde part, each one system when its four types have the same weights (the
-        # default: one QR for four right-hand sides), else one per type
+        # one system per group of fitted functions sharing a design: all eight when every weight agrees and
+        # the tilde part has its mass term (the default), else the mean and the tilde part, each one system
+        # when its four types have the same weights, else one per type
         self.groups = []
-        for cols, mass in ((slice(0, 4), True), (slice(4, 8), tilde_mass)):
+        parts = ((slice(0, 4), True), (slice(4, 8), tilde_mass))
+        if tilde_mass and np.all(w == w[:, :1]):
+            parts = ((slice(0, 8), True),)           # the default: one design, one QR for all eight functions
+        for cols, mass in parts:
             wg, yg = w[:, cols], wy[:, :, cols]
             if np.all(wg == wg[:, :1]):
-                self.groups.append((cols, mass, wg[None, :, :1], yg[:, None]))          # (1, M, 1), (nb, 1, M, 4)
+                self.groups.append((cols, mass, wg[None, :, :1], yg[:, None]))          # (1, M, 1), (nb, 1, M, r)
             else:
-                self.groups.append((cols, mass, wg.T[:, :, None], yg.transpose(0, 2, 1)[..., None]))  # (4, M, 1)
+                self.groups.append((cols, mass, wg.T[:, :, None], yg.transpose(0, 2, 1)[..., None]))  # (r, M, 1)
 
     def _columns(self, g):
         """Real design columns for roots g (n, L): the polynomial ones (M, 3) and the lag ones with their
@@ -177,8 +181,16 @@ class _VarPro:
         stack = lambda z: np.concatenate([z.real, z.imag], axis=-2)             # noqa: E731
         return stack(np.stack(poly, axis=-1)), stack(lag), stack(dlag)
 
-    def _solve(self, g, beta_rows, jacobian):
-        """Per group: weighted design A, its QR, the coefficients, residuals and (optionally) d residual / d g."""
+    def _solve(self, g, beta_rows, derivatives):
+        """Per group: the coefficients and residuals of the projection for roots g (n, L); with
+        ``derivatives`` also the Gauss-Newton products of Golub and Pereyra's Jacobian in g.
+
+        Column l of the Jacobian over the residual entries (M rows, r right-hand sides) is
+        -(a_l (x) b_l + c_l (x) d_l), with a = P_perp dA (orthogonal to range A), b the lag coefficients,
+        c = (A^+)^T e_l (in range A) and d = dA^T r. Since a is orthogonal to c and the residual r to c,
+        J^T J = (a.a)(b.b) + (c.c)(d.d) and J^T r = -a^T r b: products of (L x L) size, never the
+        (M r x L) Jacobian itself.
+        """
         poly, lag, dlag = self._columns(g)
         n, L = g.shape
         out = []
@@ -191,34 +203,49 @@ class _VarPro:
             QtY = np.swapaxes(Q, -1, -2) @ Y
             coef = np.linalg.solve(R, QtY)                                       # (n, m, nb, r)
             res = Y - Q @ QtY
-            dres = None
-            if jacobian:
+            products = None
+            if derivatives:
                 D = wg[None] * dlag[:, None]                                     # (n, m, M, L)
-                PD = D - Q @ (np.swapaxes(Q, -1, -2) @ D)
-                Z = Q @ np.swapaxes(np.linalg.inv(R), -1, -2)                   # (A^+)^T
-                DtR = np.swapaxes(D, -1, -2) @ res                               # (n, m, L, r)
-                dres = -(PD[..., :, :, None] * coef[:, :, None, -L:, :]
-                         + Z[..., -L:, None] * DtR[:, :, None, :, :])           # (n, m, M, L, r)
-                dres = np.moveaxis(dres, 3, -1)                                  # (n, m, M, r, L)
-            out.append((cols, mass, coef, res, dres))
+                a = D - Q @ (np.swapaxes(Q, -1, -2) @ D)                         # P_perp dA
+                c = (Q @ np.swapaxes(np.linalg.inv(R), -1, -2))[..., -L:]        # (A^+)^T e_l
+                b = coef[:, :, -L:, :]                                           # (n, m, L, r)
+                d = np.swapaxes(D, -1, -2) @ res                                 # (n, m, L, r)
+                at = np.swapaxes(a, -1, -2)
+                hess = ((at @ a) * (b @ np.swapaxes(b, -1, -2))
+                        + (np.swapaxes(c, -1, -2) @ c) * (d @ np.swapaxes(d, -1, -2))).sum(axis=1)
+                grad = -((at @ res) * b).sum(axis=(1, 3))
+                products = (grad, hess)
+            out.append((cols, mass, coef, res, products))
         return out
 
     def residual(self, x, beta_rows):
-        """Scaled residuals (n, n_res) and their Jacobians in x (n, n_res, L); ``beta_rows`` (n,) the angles."""
+        """Scaled residuals (n, n_res) of the projection for parameters x (n, L) of the angles ``beta_rows``
+        (the last entry the penalty of a root above ``log_hi``)."""
+        u = np.cumsum(x, axis=1)
+        parts = self._solve(np.exp(u), beta_rows, False)
+        n = x.shape[0]
+        r = np.concatenate([res.reshape(n, -1) for *_, res, _ in parts], axis=1) / self.scale[beta_rows, None]
+        return np.concatenate([r, self.penalty * np.maximum(u[:, -1:] - self.log_hi, 0.0)], axis=1)
+
+    def gauss_newton(self, x, beta_rows):
+        """Cost 0.5 |r|^2 (n,), gradient J^T r (n, L) and Gauss-Newton Hessian J^T J (n, L, L) in x."""
         u = np.cumsum(x, axis=1)
         g = np.exp(u)
         parts = self._solve(g, beta_rows, True)
         n, L = g.shape
-        scale = self.scale[beta_rows]
-        r = np.concatenate([res.reshape(n, -1) for *_, res, _ in parts], axis=1) / scale[:, None]
-        Jg = np.concatenate([d.reshape(n, -1, L) for *_, d in parts], axis=1) / scale[:, None, None]
-        # d/dx_i = sum over l >= i of g_l d/dg_l
-        Jx = np.flip(np.cumsum(np.flip(Jg * g[:, None, :], axis=-1), axis=-1), axis=-1)
-        excess = u[:, -1] - self.log_hi
-        r = np.concatenate([r, self.penalty * np.maximum(excess, 0.0)[:, None]], axis=1)
-        Jx = np.concatenate([Jx, np.where(excess > 0, self.penalty, 0.0)[:, None, None] * np.ones((1, 1, L))],
-                            axis=1)
-        return r, Jx
+        s2 = self.scale[beta_rows] ** 2
+        cost = 0.5 * sum(np.einsum("nmMr,nmMr->n", res, res) for *_, res, _ in parts) / s2
+        grad = sum(p[0] for *_, p in parts) / s2[:, None]
+        hess = sum(p[1] for *_, p in parts) / s2[:, None, None]
+        # x -> g: d g_l / d x_i = g_l for i <= l, so J_x = J_g T with T[l, i] = g_l [i <= l]
+        T = g[:, :, None] * np.tril(np.ones((L, L)))[None]
+        grad = np.einsum("nli,nl->ni", T, grad)
+        hess = np.einsum("nli,nlj,njk->nik", T, hess, T)
+        excess = np.maximum(u[:, -1] - self.log_hi, 0.0)                 # the penalty term, d/dx_i = 1
+        cost = cost + 0.5 * (self.penalty * excess) ** 2
+        grad = grad + (self.penalty ** 2 * excess)[:, None]
+        hess = hess + np.where(excess > 0, self.penalty ** 2, 0.0)[:, None, None]
+        return cost, grad, hess
 
     def coefficients(self, g, beta_rows):
         """Flattened B2, B1, B0 (n, 8), G (n, L, 8) for roots g (n, L) of the phase angles ``beta_rows``."""
@@ -227,7 +254,7 @@ class _VarPro:
         B0 = np.zeros((n, 8)) if self.B0 is None else self.B0[beta_rows].copy()
         G = np.zeros((n, L, 8))
         for cols, mass, coef, *_ in self._solve(g, beta_rows, False):
-            c = coef[:, 0] if coef.shape[1] == 1 else coef[..., 0].transpose(0, 2, 1)      # (n, nb, 4)
+            c = coef[:, 0] if coef.shape[1] == 1 else coef[..., 0].transpose(0, 2, 1)      # (n, nb, r)
             i = 0
             if mass:
                 B2[:, cols] = c[:, 0]
@@ -243,14 +270,15 @@ class _VarPro:
 
 # ------------------------------------------------------------------ batched variable projection
 def bounded_levenberg_marquardt(fun, x0, lower, upper, max_iter=200, xtol=1e-10, ftol=1e-12, fatol=1e-20):
-    """Minimize 0.5 |r(x)|^2 for a batch of small independent problems at once.
+    """Minimize a least-squares cost 0.5 |r(x)|^2 for a batch of small independent problems at once.
 
-    ``fun(x, rows)`` takes the parameters ``x`` (n, p) of the problems ``rows`` and returns their residuals
-    (n, m) and Jacobians (n, m, p). Levenberg-Marquardt with Marquardt's diagonal scaling (Nocedal & Wright,
-    section 10.3); a bound is kept by fixing a variable that sits on it while the gradient pushes it out
-    (projected Newton). One call of ``fun`` per iteration serves every problem still iterating, which is
-    what makes a batch of fits cost about what one does. A problem stops when an accepted step gains less
-    than ``ftol`` of its cost, when its step is below ``xtol``, or when its cost is below ``fatol`` (a
+    ``fun(x, rows)`` takes the parameters ``x`` (n, p) of the problems ``rows`` and returns their costs
+    (n,), gradients J^T r (n, p) and Gauss-Newton Hessians J^T J (n, p, p). Levenberg-Marquardt with
+    Marquardt's diagonal scaling and Nielsen's damping update (Madsen, Nielsen & Tingleff 2004); a bound is
+    kept by fixing a variable that sits on it while the gradient pushes it out (projected Newton). One call
+    of ``fun`` per iteration serves every problem still iterating, which is what makes a batch of fits cost
+    about what one does. A problem stops when an accepted step gains less than ``ftol`` of its cost (and
+    the model predicted the gain), when its step is below ``xtol``, or when its cost is below ``fatol`` (a
     residual at round-off: the data are those of a rational function).
 
     Returns
@@ -259,8 +287,7 @@ def bounded_levenberg_marquardt(fun, x0, lower, upper, max_iter=200, xtol=1e-10,
     """
     x = np.clip(np.array(x0, dtype=float), lower, upper)
     P, p = x.shape
-    r, J = fun(x, np.arange(P))
-    cost = 0.5 * np.einsum("nm,nm->n", r, r)
+    cost, G, H = fun(x, np.arange(P))
     lam = np.full(P, 1e-3)
     nu = np.full(P, 2.0)
     iterations = np.zeros(P, dtype=int)
@@ -270,25 +297,22 @@ def bounded_levenberg_marquardt(fun, x0, lower, upper, max_iter=200, xtol=1e-10,
         rows = np.flatnonzero(~done)
         if rows.size == 0:
             break
-        Jr, rr, xr = J[rows], r[rows], x[rows]
-        grad = np.einsum("nmp,nm->np", Jr, rr)
-        H = np.einsum("nmp,nmq->npq", Jr, Jr)
+        grad, Hr, xr = G[rows], H[rows], x[rows]
         # fixed: on a bound with the descent direction leading out of the box
         fixed = ((xr <= lower) & (grad > 0)) | ((xr >= upper) & (grad < 0))
         free = ~fixed
-        diag = np.maximum(np.einsum("npp->np", H), 1e-12 * np.maximum(np.einsum("npp->n", H), 1e-300)[:, None])
-        M = (H * (free[:, :, None] & free[:, None, :]) + eye * (lam[rows, None] * diag)[:, :, None]
+        diag = np.maximum(np.einsum("npp->np", Hr), 1e-12 * np.maximum(np.einsum("npp->n", Hr), 1e-300)[:, None])
+        M = (Hr * (free[:, :, None] & free[:, None, :]) + eye * (lam[rows, None] * diag)[:, :, None]
              + eye * fixed[:, :, None])
         step = np.clip(xr - np.linalg.solve(M, (grad * free)[..., None])[..., 0], lower, upper) - xr
-        predicted = -(np.einsum("np,np->n", grad, step) + 0.5 * np.einsum("np,npq,nq->n", step, H, step))
-        r_new, J_new = fun(xr + step, rows)
-        cost_new = 0.5 * np.einsum("nm,nm->n", r_new, r_new)
+        predicted = -(np.einsum("np,np->n", grad, step) + 0.5 * np.einsum("np,npq,nq->n", step, Hr, step))
+        cost_new, G_new, H_new = fun(xr + step, rows)
         iterations[rows] += 1
         actual = cost[rows] - cost_new
         ratio = actual / np.maximum(predicted, 1e-300)
         better = actual > 0
         take = rows[better]
-        x[take], r[take], J[take], cost[take] = xr[better] + step[better], r_new[better], J_new[better], cost_new[better]
+        x[take], cost[take], G[take], H[take] = (xr + step)[better], cost_new[better], G_new[better], H_new[better]
         # Nielsen's update of the damping (Madsen, Nielsen & Tingleff 2004, section 3.2)
         lam[rows] = np.where(better, lam[rows] * np.maximum(1.0 / 3.0, 1.0 - (2.0 * np.clip(ratio, 0, 1) - 1.0) ** 3),
                              lam[rows] * nu[rows])
@@ -347,7 +371,7 @@ def least_squares_fit(k, data, lags, weights, tilde_mass, static, g_bounds, g_in
             x0.append(np.minimum(np.maximum(np.r_[u0[0], np.diff(u0)], lower + 1e-9), upper - 1e-9))
     beta_of = np.array(beta_of)
     vp = _VarPro(k, data, weights, tilde_mass, static, xh)
-    x, cost, nit, converged = bounded_levenberg_marquardt(lambda x, rows: vp.residual(x, beta_of[rows]),
+    x, cost, nit, converged = bounded_levenberg_marquardt(lambda x, rows: vp.gauss_newton(x, beta_of[rows]),
                                                           np.array(x0), lower, upper)
     best = np.array([np.flatnonzero(beta_of == b)[np.argmin(cost[beta_of == b])] for b in range(n_beta)])
     g = np.exp(np.cumsum(x[best], axis=1))

@@ -54,7 +54,7 @@ from .flutter import block_eigenvalues, flutter_mode, frequency_domain_flutter, 
 from .model import cascade_matrices
 from .multiblade import interblade_phase_angles, traveling_wave_angles
 from .rotor import Rotor
-from .transient import fit_transient
+from .transient import fit_transient, fit_transient_many
 
 __all__ = ["FlutterMap", "flutter_map", "MAP_PARAMETERS", "FlutterMapWarning"]
 
@@ -339,18 +339,50 @@ def _geometry_chunk(items, spec):
         "warnings": np.empty(n_geo, dtype=object),
     }
     rest = [dict(zip(spec.rest_names, row)) for row in spec.rest_points]
+    models = []
+    for geometry in items:
+        kwargs = {name: float(geometry[name]) for name in spec.aero_names}
+        kwargs.update({name: spec.fixed[name] for name in _AERO if name in spec.fixed})
+        models.append(_SharedCoefficients(_make_aero(spec.factory, kwargs)))
+    fits, fit_warnings = _batched_fits(models, spec, rest)
     for i, geometry in enumerate(items):
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            _one_geometry(geometry, spec, rest, out, i)
-        out["warnings"][i] = tuple(sorted({f"{w.category.__name__}: {w.message}" for w in caught}))
+            _one_geometry(models[i], spec, rest, out, i, fits[i])
+        out["warnings"][i] = tuple(sorted({f"{w.category.__name__}: {w.message}" for w in caught}
+                                          | fit_warnings[i]))
     return out
 
 
-def _one_geometry(geometry, spec, rest, out, i):
-    kwargs = {name: float(geometry[name]) for name in spec.aero_names}
-    kwargs.update({name: spec.fixed[name] for name in _AERO if name in spec.fixed})
-    shared = _SharedCoefficients(_make_aero(spec.factory, kwargs))
+_FIT_BATCH = 50     # geometries per batched fit (the optimizer's arrays grow with the batch)
+
+
+def _batched_fits(models, spec, rest):
+    """The least-squares fits of every geometry of a chunk, one :func:`rotor_ss.fit_transient_many` call per
+    axis and batch (bit for bit the fits one geometry at a time); ({axis: fit} per geometry, their warnings).
+    Other fits (the three-point method) are made per geometry in :func:`_one_geometry`."""
+    fits = [{} for _ in models]
+    said = [set() for _ in models]
+    if spec.route != "state-space" or spec.fit_options.get("method", "least-squares") != "least-squares":
+        return fits, said
+    options = {n: v for n, v in spec.fit_options.items() if n != "method"}
+    if spec.fit_axis is not None:
+        axes = [spec.fit_axis]
+    else:
+        axes = list(dict.fromkeys(values.get("elastic_axis", spec.fixed.get("elastic_axis")) for values in rest))
+    beta = interblade_phase_angles(spec.rotor.n_blades)
+    for eta in axes:
+        for s in range(0, len(models), _FIT_BATCH):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")                  # each fit keeps its own in info["warnings"]
+                batch = fit_transient_many(models[s:s + _FIT_BATCH], beta, axis=eta, **options)
+            for i, fit in enumerate(batch, start=s):
+                fits[i][eta] = fit
+                said[i].update(fit.info["warnings"])
+    return fits, said
+
+
+def _one_geometry(shared, spec, rest, out, i, fits):
     beta = interblade_phase_angles(spec.rotor.n_blades)
     etas, rotors = [], []
     for values in rest:
@@ -362,10 +394,11 @@ def _one_geometry(geometry, spec, rest, out, i):
         reference = None
         for eta in dict.fromkeys(etas):                  # the axes of the grid, in order
             if spec.fit_axis is None:
-                fit = fit_transient(shared, beta, axis=eta, **spec.fit_options)
+                fit = fits[eta] if eta in fits else fit_transient(shared, beta, axis=eta, **spec.fit_options)
             else:                        # one fit per geometry, moved exactly (after (2-33)) to every axis
                 if reference is None:
-                    reference = fit_transient(shared, beta, axis=spec.fit_axis, **spec.fit_options)
+                    reference = (fits[spec.fit_axis] if spec.fit_axis in fits
+                                 else fit_transient(shared, beta, axis=spec.fit_axis, **spec.fit_options))
                 fit = reference.transfer_axis(eta)
             idx = [j for j, e in enumerate(etas) if e == eta]
             points = _state_space_points([rotors[j] for j in idx], fit, spec)

@@ -28,12 +28,12 @@ import numpy as np
 
 from . import _fitting
 from ._frozen import freeze
-from ._validate import check_axis, choice, integer, nonnegative_scalar, positive_scalar, real_array
+from ._validate import WorkLimitError, check_axis, choice, integer, nonnegative_scalar, positive_scalar, real_array
 from ._warnings import AcousticResonanceWarning, FitRangeWarning
 from .aero.notation import transfer_axis
 from .multiblade import fold_beta, phase_angles, wrap_beta
 
-__all__ = ["TransientAero", "fit_transient", "transient_from_rational_theodorsen", "JONES_THEODORSEN",
+__all__ = ["TransientAero", "fit_transient", "fit_transient_many", "transient_from_rational_theodorsen", "JONES_THEODORSEN",
            "THESIS_THEODORSEN"]
 
 TWO_PI = 2.0 * np.pi
@@ -469,8 +469,10 @@ def _build(beta, flat, axis, k_range, method, errors, info):
                          rms_error=None if errors is None else errors["rms_error"], info=info)
 
 
-def _fit_least_squares(aero, beta, axis, options):
-    """method="least-squares" of :func:`fit_transient`."""
+def _fit_least_squares(aeros, beta, axis, options, caught=None):
+    """method="least-squares" of :func:`fit_transient` for one or more models on the same grid: each model is
+    sampled, the roots of all of them are optimized in one batched call (bit for bit what one model at a time
+    gives: the problems are independent) and each fit is built. Returns a list of TransientAero."""
     lags = integer("lags", options.pop("lags", 3), minimum=1, maximum=6)
     k = _k_grid(options)
     weights = _weights(options.pop("weights", None), k.size)
@@ -506,14 +508,27 @@ def _fit_least_squares(aero, beta, axis, options):
                          f"unknowns and the grid of {k.size} frequencies gives {equations} real equations "
                          f"(a fit without redundancy matches any data); use at least "
                          f"{(unknowns + 2 + int(np.any(k == 0))) // 2} frequencies")
-    A_bar, A_dbar = _fitting.sample_standing_wave(aero, k, beta, axis)
-    data = _fitting.flatten_parts(A_bar, A_dbar)
-    flat = _fitting.least_squares_fit(k, data, lags, weights, tilde_mass, static, tuple(g_bounds), g_init, ratio)
-    fitted = _fitting.evaluate(k, flat["B2"], flat["B1"], flat["B0"], flat["G"], flat["g"])
-    errors = _fitting.fit_errors(k, data, fitted)
-    info = {"k": k, "lags": lags, "exact_static": static, "tilde_mass": tilde_mass,
-            "g_bounds": tuple(float(v) for v in g_bounds), "optimizer": flat["reports"], "aero": repr(aero)}
-    return _build(beta, flat, axis, (float(k[0]), k_max), "least-squares", errors, info)
+    data = []
+    for i, aero in enumerate(aeros):
+        with warnings.catch_warnings(record=caught is not None) as record:
+            if caught is not None:
+                warnings.simplefilter("always")
+            data.append(_fitting.flatten_parts(*_fitting.sample_standing_wave(aero, k, beta, axis)))
+        if caught is not None:
+            caught[i].extend(record)
+    n = beta.size
+    flat_all = _fitting.least_squares_fit(k, np.concatenate(data), lags, weights, tilde_mass, static,
+                                          tuple(g_bounds), None if g_init is None else np.tile(g_init, (len(aeros), 1)),
+                                          ratio)
+    fits = []
+    for i, (aero, d) in enumerate(zip(aeros, data)):
+        flat = {name: value[i * n:(i + 1) * n] for name, value in flat_all.items()}
+        fitted = _fitting.evaluate(k, flat["B2"], flat["B1"], flat["B0"], flat["G"], flat["g"])
+        errors = _fitting.fit_errors(k, d, fitted)
+        info = {"k": k, "lags": lags, "exact_static": static, "tilde_mass": tilde_mass,
+                "g_bounds": tuple(float(v) for v in g_bounds), "optimizer": flat["reports"], "aero": repr(aero)}
+        fits.append(_build(beta, flat, axis, (float(k[0]), k_max), "least-squares", errors, info))
+    return fits
 
 
 def _no_more(options, method):
@@ -692,11 +707,13 @@ def fit_transient(aero, beta, axis=0.0, method="least-squares", *, lags=None, k_
                                     for n in foreign))
     options = dict(given)
     if method in ("least-squares", "three-point"):
-        fitter = _fit_least_squares if method == "least-squares" else _fit_three_point
         with warnings.catch_warnings():
             # sampling next to a cusp is no fault of its own; whether the fit follows it is checked below
             warnings.simplefilter("ignore", AcousticResonanceWarning)
-            fit = fitter(aero, beta, axis, options)
+            if method == "least-squares":
+                fit, = _fit_least_squares([aero], beta, axis, options)
+            else:
+                fit = _fit_three_point(aero, beta, axis, options)
         return _with_resonances(aero, fit)
     from .aero.theodorsen import IsolatedAirfoil
     if not isinstance(aero, IsolatedAirfoil):
@@ -709,6 +726,61 @@ def fit_transient(aero, beta, axis=0.0, method="least-squares", *, lags=None, k_
     numerator, denominator = options.pop("C")
     k_range = options.pop("k_range", (0.0, 1.0))
     return transient_from_rational_theodorsen(numerator, denominator, axis=axis, beta=beta, k_range=k_range)
+
+
+def fit_transient_many(aeros, beta, axis=0.0, **options):
+    """Least-squares transient fits of many aerodynamic models on one grid, with one batched optimizer call.
+
+    ``fit_transient_many(models, beta, axis, **options)[i]`` is ``fit_transient(models[i], beta, axis,
+    method="least-squares", **options)``, the same numbers bit for bit: the roots of every model, phase angle
+    and starting point are independent least-squares problems, and the batched Levenberg-Marquardt of
+    :func:`fit_transient` iterates them side by side. What a batch saves is the optimizer's per-iteration
+    overhead (a flutter map over geometry fits hundreds of cascades).
+
+    Parameters
+    ----------
+    aeros : sequence of aerodynamic models
+        Each anything :func:`fit_transient` takes.
+    beta, axis
+        As :func:`fit_transient`, shared by all models.
+    **options
+        The options of ``fit_transient(method="least-squares")`` (``lags``, ``k``, ``weights``, ...).
+
+    Returns
+    -------
+    tuple of TransientAero
+        In the order of ``aeros``. Each fit's ``info["warnings"]`` holds the warnings of its own
+        sampling and resonance check ("Category: message"); they are also issued, model by model.
+    """
+    aeros = list(aeros) if isinstance(aeros, (list, tuple)) else None
+    if not aeros:
+        raise TypeError("aeros must be a non-empty list or tuple of aerodynamic models")
+    if len(aeros) > MAX_MODELS:
+        raise WorkLimitError(f"aeros holds {len(aeros)} models, more than {MAX_MODELS} in one call; split it")
+    beta = phase_angles(beta)
+    axis = check_axis(axis, "axis")
+    foreign = sorted(set(options) - set(_OPTIONS["least-squares"]))
+    if foreign:
+        raise TypeError(f"fit_transient_many does not take {', '.join(foreign)} (the options of "
+                        "fit_transient(method='least-squares') only)")
+    caught = [[] for _ in aeros]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", AcousticResonanceWarning)       # as fit_transient: checked below
+        fits = _fit_least_squares(aeros, beta, axis, {n: v for n, v in options.items() if v is not None}, caught)
+    out = []
+    for aero, fit, record in zip(aeros, fits, caught):
+        with warnings.catch_warnings(record=True) as more:
+            warnings.simplefilter("always")
+            fit = _with_resonances(aero, fit)
+        record = [w for w in record if not issubclass(w.category, AcousticResonanceWarning)] + list(more)
+        for w in record:
+            warnings.warn(w.message, w.category, stacklevel=2)
+        out.append(fit.replace(info={**fit.info, "warnings": tuple(f"{w.category.__name__}: {w.message}"
+                                                                   for w in record)}))
+    return tuple(out)
+
+
+MAX_MODELS = 10_000
 
 
 def _with_resonances(aero, fit):

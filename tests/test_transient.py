@@ -456,21 +456,25 @@ def _thesis_projection(cascade45, weights=None):
 
 
 @pytest.mark.parametrize("uniform", [True, False], ids=["shared weights", "weights per type"])
-def test_variable_projection_jacobian_is_the_derivative_of_the_residual(cascade45, uniform):
-    """Golub and Pereyra's Jacobian of the projected residual (docs/theory.md, the least-squares fit)
-    against central differences, for the shared design of the default weights and for one design per type."""
+def test_variable_projection_derivatives_are_those_of_the_residual(cascade45, uniform):
+    """The Gauss-Newton products of Golub and Pereyra's Jacobian (docs/theory.md, the least-squares fit),
+    formed without the Jacobian, against central differences of the projected residual: the cost is
+    0.5 |r|^2, the gradient J^T r and the Hessian J^T J of the differenced Jacobian J, for the shared design of
+    the default weights and for one design per type; with a root above the bound (the penalty) as well."""
     rng = np.random.default_rng(3)
     weights = None if uniform else rng.uniform(0.5, 2.0, (41, 8))
     _, _, _, vp = _thesis_projection(cascade45, weights)
-    x = np.array([[np.log(0.15), 0.4, 1.1], [np.log(0.05), 0.9, 0.7]])
-    rows = np.array([1, 3])
-    r, J = vp.residual(x, rows)
+    x = np.array([[np.log(0.15), 0.4, 1.1], [np.log(0.05), 0.9, 0.7], [np.log(0.8), 1.2, 1.5]])
+    rows = np.array([1, 3, 2])
+    cost, grad, hess = vp.gauss_newton(x, rows)
+    r = vp.residual(x, rows)
+    assert np.allclose(cost, 0.5 * np.sum(r ** 2, axis=1), rtol=1e-12)
     h = 1e-6
-    for i in range(3):
-        e = np.zeros(3)
-        e[i] = h
-        fd = (vp.residual(x + e, rows)[0] - vp.residual(x - e, rows)[0]) / (2 * h)
-        assert np.allclose(J[..., i], fd, rtol=1e-5, atol=1e-7 * np.abs(J).max()), i
+    J = np.stack([(vp.residual(x + h * e, rows) - vp.residual(x - h * e, rows)) / (2 * h) for e in np.eye(3)],
+                 axis=-1)
+    assert r[2, -1] > 0                                     # the third point's last root is penalized
+    assert np.allclose(grad, np.einsum("nmp,nm->np", J, r), rtol=1e-5, atol=1e-9 * np.abs(grad).max())
+    assert np.allclose(hess, np.einsum("nmp,nmq->npq", J, J), rtol=1e-5, atol=1e-9 * np.abs(hess).max())
 
 
 def test_least_squares_roots_are_a_minimum_an_independent_optimizer_cannot_improve(cascade45):
@@ -485,7 +489,7 @@ def test_least_squares_roots_are_a_minimum_an_independent_optimizer_cannot_impro
     for b, report in enumerate(flat["reports"]):
         u = np.log(flat["g"][b])
         x = np.clip(np.r_[u[0], np.diff(u)], lower, upper)
-        fun = lambda z, b=b: vp.residual(z[None], np.array([b]))[0][0]     # noqa: E731
+        fun = lambda z, b=b: vp.residual(z[None], np.array([b]))[0]     # noqa: E731
         assert 0.5 * np.sum(fun(x) ** 2) == pytest.approx(report["cost"], rel=1e-9, abs=1e-30)
         polished = optimize.least_squares(fun, x, bounds=(lower, upper), method="trf", xtol=1e-14, ftol=1e-14,
                                           gtol=1e-14)
@@ -511,7 +515,7 @@ def test_batched_levenberg_marquardt_matches_scipy_on_a_bounded_problem():
         r = np.stack([res(x[i], ys[j]) for i, j in enumerate(rows)])
         J = np.stack([np.stack([-t * np.exp(-x[i, 0] * t), -0.5 * t * np.exp(-x[i, 1] * t)], axis=-1)
                       for i in range(len(rows))])
-        return r, J
+        return 0.5 * np.sum(r ** 2, axis=1), np.einsum("nmp,nm->np", J, r), np.einsum("nmp,nmq->npq", J, J)
 
     x, cost, iterations, converged = bounded_levenberg_marquardt(fun, np.full((3, 2), [1.0, 1.2]), lower, upper)
     assert np.all(converged) and np.all(iterations < 200)
@@ -677,3 +681,25 @@ def test_bad_models_and_angles(method):
         rs.fit_transient(rs.IsolatedAirfoil(), [], method=method)
     with pytest.raises(ValueError, match="beta"):
         rs.fit_transient(rs.IsolatedAirfoil(), [[0.0, 1.0]], method=method)
+
+
+def test_fit_transient_many_is_fit_transient_of_each_model_bit_for_bit(cascade45, subsonic45):
+    """One batched optimizer call for many models gives each model's own fit_transient fit exactly (the
+    problems are independent); each fit names its own warnings (the compressible row crosses resonances)."""
+    models = [cascade45, rs.WhiteheadCascade(0.6, 10.0), subsonic45]
+    with pytest.warns(rs.AcousticResonanceWarning):
+        many = rs.fit_transient_many(models, N9, axis=0.5, lags=2, n_k=31)
+    for model, fit in zip(models, many):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", rs.AcousticResonanceWarning)
+            one = rs.fit_transient(model, N9, axis=0.5, lags=2, n_k=31)
+        for name in FIELDS + ("g",):
+            assert np.array_equal(getattr(fit, name), getattr(one, name)), name
+        assert fit.max_error == one.max_error and fit.info.get("resonances", ()) == one.info.get("resonances", ())
+    assert many[0].info["warnings"] == () and "AcousticResonanceWarning" in many[2].info["warnings"][0]
+    with pytest.raises(TypeError, match="aeros must be a non-empty list"):
+        rs.fit_transient_many([], N9)
+    with pytest.raises(TypeError, match="aeros must be a non-empty list"):
+        rs.fit_transient_many(cascade45, N9)
+    with pytest.raises(TypeError, match="does not take k_points"):
+        rs.fit_transient_many([cascade45], N9, k_points=(0, 0.1, 1.0))
