@@ -167,7 +167,7 @@ class _VarPro:
         for cols, mass in parts:
             wg, yg = w[:, cols], wy[:, :, cols]
             if np.all(wg == wg[:, :1]):
-                self.groups.append((cols, mass, wg[None, :, :1], yg[:, None]))          # (1, M, 1), (nb, 1, M, r)
+                self.groups.append((cols, mass, wg[None, :, :1], yg[:, None]))      # (1, M, 1), (n_beta, 1, M, r)
             else:
                 self.groups.append((cols, mass, wg.T[:, :, None], yg.transpose(0, 2, 1)[..., None]))  # (r, M, 1)
 

@@ -339,18 +339,21 @@ def _geometry_chunk(items, spec):
         "warnings": np.empty(n_geo, dtype=object),
     }
     rest = [dict(zip(spec.rest_names, row)) for row in spec.rest_points]
-    models = []
+    models, said = [], []
     for geometry in items:
         kwargs = {name: float(geometry[name]) for name in spec.aero_names}
         kwargs.update({name: spec.fixed[name] for name in _AERO if name in spec.fixed})
-        models.append(_SharedCoefficients(_make_aero(spec.factory, kwargs)))
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            models.append(_SharedCoefficients(_make_aero(spec.factory, kwargs)))
+        said.append({f"{w.category.__name__}: {w.message}" for w in caught})
     fits, fit_warnings = _batched_fits(models, spec, rest)
-    for i, geometry in enumerate(items):
+    for i in range(len(items)):
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             _one_geometry(models[i], spec, rest, out, i, fits[i])
         out["warnings"][i] = tuple(sorted({f"{w.category.__name__}: {w.message}" for w in caught}
-                                          | fit_warnings[i]))
+                                          | said[i] | fit_warnings[i]))
     return out
 
 
