@@ -33,8 +33,8 @@ from ._warnings import AcousticResonanceWarning, FitRangeWarning
 from .aero.notation import transfer_axis
 from .multiblade import fold_beta, phase_angles, wrap_beta
 
-__all__ = ["TransientAero", "fit_transient", "fit_transient_many", "transient_from_rational_theodorsen", "JONES_THEODORSEN",
-           "THESIS_THEODORSEN"]
+__all__ = ["TransientAero", "fit_transient", "fit_transient_many", "transient_from_rational_theodorsen",
+           "JONES_THEODORSEN", "THESIS_THEODORSEN"]
 
 TWO_PI = 2.0 * np.pi
 
