@@ -358,6 +358,7 @@ def _geometry_chunk(items, spec):
 
 
 _FIT_BATCH = 50     # geometries per batched fit (the optimizer's arrays grow with the batch)
+_FIT_BATCH_CHUNK = 16   # geometries per chunk handed to an executor, at most
 
 
 def _batched_fits(models, spec, rest):
@@ -688,7 +689,9 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
         ``OPENBLAS_NUM_THREADS=1`` (or the MKL / OMP equivalent) before numpy loads, or the threads
         oversubscribe the cores (dask's workers do this themselves).
     chunk_size : int, optional
-        Geometries per chunk (default 1 with an executor, all at once without).
+        Geometries per chunk (default: all at once without an executor; with one, chunks of up to 16
+        geometries, at least 16 chunks: a chunk fits its cascades in one batched call, and the chunks
+        keep the workers evenly loaded). The map is the same whatever the chunking.
     progress : None, bool or callable
         Progress bar over the geometries (see :func:`~rotor_ss.forced_response_sweep`).
     max_geometries, max_points : int
@@ -788,7 +791,7 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
                  n_scan=n_scan, xtol=xtol, k=k, u_bar_design=u_bar_design)
     executor = _resolve_executor(executor)
     if chunk_size is None:
-        chunk_size = 1 if executor is not None else n_geo
+        chunk_size = max(1, min(_FIT_BATCH_CHUNK, n_geo // 16)) if executor is not None else n_geo
     out = run_chunks(_geometry_chunk, geometries, (spec,), chunk_size, executor, progress, "flutter map",
                      unit="geometry")
 
