@@ -357,8 +357,8 @@ def _geometry_chunk(items, spec):
     return out
 
 
-_FIT_BATCH = 50     # geometries per batched fit (the optimizer's arrays grow with the batch)
-_FIT_BATCH_CHUNK = 16   # geometries per chunk handed to an executor, at most
+_FIT_BATCH = 16     # geometries per batched fit: larger batches lose more to memory traffic than they gain
+                    # (48 geometries: 9.8 s in batches of 16, 13.7 s in one of 48); also the executor's chunk
 
 
 def _batched_fits(models, spec, rest):
@@ -791,7 +791,7 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
                  n_scan=n_scan, xtol=xtol, k=k, u_bar_design=u_bar_design)
     executor = _resolve_executor(executor)
     if chunk_size is None:
-        chunk_size = max(1, min(_FIT_BATCH_CHUNK, n_geo // 16)) if executor is not None else n_geo
+        chunk_size = max(1, min(_FIT_BATCH, n_geo // 16)) if executor is not None else n_geo
     out = run_chunks(_geometry_chunk, geometries, (spec,), chunk_size, executor, progress, "flutter map",
                      unit="geometry")
 
