@@ -249,7 +249,7 @@ def _fit_angles(rotor):
 
 # ------------------------------------------------------------------ constant Mach number
 def mach_flutter(rotor, aero, mach=None, method="frequency-domain", u_bar_range=(0.0, np.inf),
-                 k_range=(0.02, 2.0), n_k=120, k_guess=None, lags=3, ratio=1.3, margin=0.25, n_k_fit=21,
+                 k_range=None, n_k=None, k_guess=None, lags=3, ratio=1.3, margin=0.25, n_k_fit=21,
                  seed=None, k=None):
     """Flutter of a rotor at a constant Mach number, from exact coefficients or from a StateSpace fit.
 
@@ -270,7 +270,8 @@ def mach_flutter(rotor, aero, mach=None, method="frequency-domain", u_bar_range=
     u_bar_range, k_range, n_k
         Frequency-domain search (as :func:`rotor_ss.frequency_domain_flutter`): its k grid is ``n_k``
         log-spaced points over ``k_range`` closing in on every acoustic resonance of the rotor's waves
-        (:func:`rotor_ss.resonance_refined_grid`), where narrow bands of negative damping live.
+        (:func:`rotor_ss.resonance_refined_grid`), where narrow bands of negative damping live; default
+        (0.02, 2.0) and 120.
     k : array_like, optional
         The frequency-domain search's grid itself, increasing reduced frequencies > 0, used as given
         (the ``k`` of :func:`rotor_ss.frequency_domain_flutter` and :func:`rotor_ss.flutter_map`);
@@ -299,11 +300,12 @@ def mach_flutter(rotor, aero, mach=None, method="frequency-domain", u_bar_range=
     if seed is not None and not (isinstance(seed, FlutterResult) and seed.method == "frequency-domain"):
         raise TypeError(f"seed must be a frequency-domain FlutterResult of the same rotor and Mach number (from "
                         f"mach_flutter(..., method='frequency-domain')); got {type(seed).__name__}")
-    if k is not None and (k_range != (0.02, 2.0) or n_k != 120):
+    if k is not None and (k_range is not None or n_k is not None):
         raise TypeError("mach_flutter: give the k grid either as k or as k_range and n_k, not both; got "
                         f"k and k_range={k_range!r}, n_k={n_k!r}")
     if method == "frequency-domain" or k_guess is None:
-        grid = _grid(rotor, model, k_range, n_k) if k is None else k      # frequency_domain_flutter checks k
+        grid = (_grid(rotor, model, (0.02, 2.0) if k_range is None else k_range, 120 if n_k is None else n_k)
+                if k is None else k)                                       # frequency_domain_flutter checks k
         exact = seed if seed is not None else frequency_domain_flutter(rotor, model, u_bar_range=u_bar_range,
                                                                        k=grid)
         if method == "frequency-domain":

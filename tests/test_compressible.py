@@ -226,6 +226,8 @@ def test_bad_input_names_the_parameter(subsonic45):
         rs.mach_flutter(rotor, subsonic45, 0.5, method="p-k")
     with pytest.raises(TypeError, match="either as k or as k_range and n_k"):
         rs.mach_flutter(rotor, subsonic45, 0.5, k=np.linspace(0.1, 1.0, 8), n_k=20)
+    with pytest.raises(TypeError, match="either as k or as k_range and n_k"):
+        rs.mach_flutter(rotor, subsonic45, 0.5, k=np.linspace(0.1, 1.0, 8), k_range=np.array([0.02, 2.0]))
     with pytest.raises(ValueError, match=r"\bk\b"):
         rs.mach_flutter(rotor, subsonic45, 0.5, k=[0.0, 0.2, 0.3])
     with pytest.raises(TypeError, match="aero"):
