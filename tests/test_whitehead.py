@@ -5,7 +5,7 @@ import warnings
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 import rotor_ss as rs
@@ -203,9 +203,16 @@ def test_zero_stagger_is_symmetric_in_beta():
 
 @settings(max_examples=25, deadline=None)
 @given(st.floats(0.3, 3.0), st.floats(-70.0, 70.0), st.floats(0.0, 3.0), st.floats(-7.0, 7.0))
+@example(1.0, 0.0, 0.0, 1e-13)          # excluded: the non-uniform point (the assume below)
+@example(1.0, 30.0, 1e-6, 1e-13)        # k > 0: snapped to beta = 0 or not, the same coefficients
 def test_periodicity_and_mirror_symmetry(gap_chord, stagger, k, beta):
     """A is 2 pi periodic in beta, and the cascade seen upside down is the cascade of opposite
-    stagger with the waves reversed: A(k, beta; xi) = A(k, -beta; -xi)."""
+    stagger with the waves reversed: A(k, beta; xi) = A(k, -beta; -xi).
+
+    Not at k = 0 within 1e-9 of beta = 0 (mod 2 pi): there the limits k -> 0 and beta -> 0 do not commute
+    (the in-phase row's uniform far field), beta = 0 means the k -> 0+ limit (module docstring) and an angle
+    1e-13 from it is snapped to it or not depending on how 2 pi + beta rounds (hypothesis found beta = 1e-13)."""
+    assume(not (k == 0.0 and abs(np.angle(np.exp(1j * beta))) < 1e-9))
     cas = rs.WhiteheadCascade(gap_chord, stagger)
     A = cas.coefficients(k, beta)
     assert np.allclose(A, cas.coefficients(k, beta + 2 * np.pi), atol=1e-10)
@@ -350,6 +357,7 @@ def test_the_blade_matrix_kept_for_all_cascades_changes_no_coefficient():
     rs.WhiteheadCascade(2.0, -20.0).coefficients(k[:, None], betas[None])          # fills the cache
     warm = rs.WhiteheadCascade(0.7, 50.0).coefficients(k[:, None], betas[None], axis=0.4)
     whitehead._BLADE.clear()
+    whitehead._BLADE_KEPT[0] = 0
     cold = rs.WhiteheadCascade(0.7, 50.0).coefficients(k[:, None], betas[None], axis=0.4)
     assert np.array_equal(warm, cold)
     assert whitehead._BLADE and not any(m.flags.writeable for m in whitehead._BLADE.values())

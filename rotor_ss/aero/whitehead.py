@@ -718,6 +718,7 @@ class WhiteheadCascade:
 
 _BLADE_BYTES = 2 ** 26     # the blade's own matrices kept (all cascades), oldest dropped first
 _BLADE = {}
+_BLADE_KEPT = [0]          # their bytes, kept count of (a sum over thousands of single-k entries per insert was slow)
 _BLADE_LOCK = threading.Lock()
 
 
@@ -749,9 +750,11 @@ def _blade_matrix(grid, k):
         mat[pos] -= (grid.wq / TWO_PI) * _stacked_times_real(bker, basis)
     mat.setflags(write=False)
     with _BLADE_LOCK:
+        old = _BLADE.pop(key, None)              # another thread may have made it meanwhile
+        _BLADE_KEPT[0] += mat.nbytes - (0 if old is None else old.nbytes)
         _BLADE[key] = mat
-        while len(_BLADE) > 1 and sum(a.nbytes for a in _BLADE.values()) > _BLADE_BYTES:
-            _BLADE.pop(next(iter(_BLADE)))
+        while len(_BLADE) > 1 and _BLADE_KEPT[0] > _BLADE_BYTES:
+            _BLADE_KEPT[0] -= _BLADE.pop(next(iter(_BLADE))).nbytes
     return mat
 
 
