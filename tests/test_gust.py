@@ -10,7 +10,7 @@ the response, and the StateSpace step response of a fitted model.
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy import special
 
@@ -137,7 +137,9 @@ def test_gust_and_motion_share_one_solve(monkeypatch):
 @given(st.floats(0.4, 3.0), st.floats(-70.0, 70.0), st.floats(0.0, 3.0), st.floats(-7.0, 7.0))
 def test_gust_mirror_symmetry_and_periodicity(gap_chord, stagger, k, beta):
     """The cascade seen upside down is the cascade of opposite stagger with the blades numbered the other way:
-    upwash, lift and moment all change sign, so G(k, beta; xi) = G(k, -beta; -xi); and G is 2 pi periodic."""
+    upwash, lift and moment all change sign, so G(k, beta; xi) = G(k, -beta; -xi); and G is 2 pi periodic
+    (not at k = 0 within 1e-9 of beta = 0, where the limits do not commute: tests/test_whitehead.py)."""
+    assume(not (k == 0.0 and abs(np.angle(np.exp(1j * beta))) < 1e-9))
     G = rs.WhiteheadCascade(gap_chord, stagger).gust_coefficients(k, beta)
     assert G.shape == (2,)
     assert np.allclose(G, rs.WhiteheadCascade(gap_chord, -stagger).gust_coefficients(k, -beta), atol=1e-9)
