@@ -472,16 +472,22 @@ def block_eigenvalues(cm):
     in one batched call. Returns ``eigenvalues(A)`` for the ``eigenvalues=`` of
     :func:`state_space_crossings`.
     """
-    by_size = {}
-    for idx in cm.nodal_diameter_states().values():
-        by_size.setdefault(idx.size, []).append(idx)
-    groups = [np.stack(v) for v in by_size.values()]
+    groups = _blocks_by_size(cm)
 
     def eigenvalues(A):
         parts = [np.linalg.eigvals(A[..., idx[:, :, None], idx[:, None, :]]).reshape(A.shape[:-2] + (-1,))
-                 for idx in groups]
+                 for _, idx in groups]
         return np.concatenate(parts, axis=-1)
     return eigenvalues
+
+
+def _blocks_by_size(cm):
+    """The nodal diameters of a tuned model grouped by block size: [(waves r, state indices (n_r, size))]."""
+    groups = cm.nodal_diameter_states()
+    by_size = {}
+    for r, idx in groups.items():
+        by_size.setdefault(idx.size, []).append(r)
+    return [(rs_, np.stack([groups[r] for r in rs_])) for rs_ in by_size.values()]
 
 
 def state_space_crossings(cm, grid, structure=None, xtol=1e-10, eigenvalues=None):
@@ -694,15 +700,9 @@ def nodal_diameter_eigenvalues(rotor, fit, u_bar_values):
     u = np.atleast_1d(check_u_bar(u_bar_values))
     cm = cascade_matrices(rotor, fit)
     A = cm.state_matrix(u)
-    groups = cm.nodal_diameter_states()
-    by_size = {}
-    for r, idx in groups.items():
-        by_size.setdefault(idx.size, []).append(r)
     out = {}
-    for size, rs_ in by_size.items():
-        idx = np.stack([groups[r] for r in rs_])                         # (n_group, size)
-        blocks = A[:, idx[:, :, None], idx[:, None, :]]                  # (n_u, n_group, size, size)
-        lam = np.linalg.eigvals(blocks)
+    for rs_, idx in _blocks_by_size(cm):
+        lam = np.linalg.eigvals(A[:, idx[:, :, None], idx[:, None, :]])   # (n_u, n_group, size)
         for i, r in enumerate(rs_):
             out[r] = lam[:, i]
     return dict(sorted(out.items()))
