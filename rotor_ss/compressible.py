@@ -184,12 +184,8 @@ def unstable_ranges(neutral_points):
     list of (float, float)
         Sorted, disjoint; inf for an open end.
     """
-    by_branch = {}
-    for p in neutral_points:
-        by_branch.setdefault(p["branch"], []).append(p)
     spans = []
-    for pts in by_branch.values():
-        pts = sorted(pts, key=lambda p: p["u_bar"])
+    for pts in _branches(neutral_points):
         start = 0.0 if not pts[0]["onset"] else None
         for p in pts:
             if p["onset"] and start is None:
@@ -207,6 +203,14 @@ def unstable_ranges(neutral_points):
         else:
             merged.append((a, b))
     return [(float(a), float(b)) for a, b in merged]
+
+
+def _branches(neutral_points):
+    """The neutral points of each branch, in order of u_bar (branches in order of first appearance)."""
+    by_branch = {}
+    for p in neutral_points:
+        by_branch.setdefault(p["branch"], []).append(p)
+    return [sorted(pts, key=lambda p: p["u_bar"]) for pts in by_branch.values()]
 
 
 def _promote(res, mach, aero, frequency_mach=None, **extra):
@@ -229,12 +233,9 @@ def _unpaired_restabilizations(neutral_points):
     """Notes for branches whose first neutral point restabilizes although the scan started stable: the k
     method found no onset before it (u(k) can fold next to a cusp). unstable_ranges then counts the branch
     unstable from u_bar = 0, the conservative reading; the notes say where to look."""
-    by_branch = {}
-    for p in neutral_points:
-        by_branch.setdefault(p["branch"], []).append(p)
     notes = []
-    for pts in by_branch.values():
-        first = min(pts, key=lambda p: p["u_bar"])
+    for pts in _branches(neutral_points):
+        first = pts[0]
         if not first["onset"]:
             notes.append(f"a branch restabilizes at u_bar = {first['u_bar']:.6g} (k = {first['k']:.6g}) with no onset "
                          f"found below it although the scan starts stable (an onset the k method missed at an "
@@ -387,20 +388,16 @@ def _line_state_exact(rotor, model, u, k_range, n_k):
         warnings.simplefilter("ignore", RuntimeWarning)     # "unstable at the lowest speed": the flag is used
         res = frequency_domain_flutter(rotor, model, u_bar_range=(0.0, np.inf), k=_grid(rotor, model, k_range, n_k))
     every = [p for p in res.neutral_points if p["onset"]]
-    by_branch = {}
-    for p in res.neutral_points:
-        by_branch.setdefault(p["branch"], []).append(p)
+    branches = _branches(res.neutral_points)
     onsets = []
-    for pts in by_branch.values():
-        pts = sorted(pts, key=lambda p: p["u_bar"])
+    for pts in branches:
         below = [p for p in pts if p["u_bar"] <= u]
         if below:
             if below[-1]["onset"]:
                 onsets.append(below[-1])
         elif not pts[0]["onset"]:                  # the branch restabilizes later: unstable from the start
             onsets.append({"u_bar": 0.0, "k": np.inf, "frequency": np.nan, "onset": True, "branch": pts[0]["branch"]})
-    if res.unstable_at_start and not any(not pts[0]["onset"] for pts in
-                                         (sorted(v, key=lambda p: p["u_bar"]) for v in by_branch.values())):
+    if res.unstable_at_start and not any(not pts[0]["onset"] for pts in branches):
         # a branch unstable at the lowest speed of the scan that never restabilizes in it: unstable here too
         onsets.append({"u_bar": 0.0, "k": np.inf, "frequency": np.nan, "onset": True, "branch": -1})
     return bool(onsets), onsets, every, res

@@ -728,6 +728,9 @@ def fit_transient(aero, beta, axis=0.0, method="least-squares", *, lags=None, k_
     return transient_from_rational_theodorsen(numerator, denominator, axis=axis, beta=beta, k_range=k_range)
 
 
+MAX_MODELS = 10_000     # models per fit_transient_many call
+
+
 def fit_transient_many(aeros, beta, axis=0.0, **options):
     """Least-squares transient fits of many aerodynamic models on one grid, with one batched optimizer call.
 
@@ -779,8 +782,6 @@ def fit_transient_many(aeros, beta, axis=0.0, **options):
                                                                    for w in record)}))
     return tuple(out)
 
-
-MAX_MODELS = 10_000
 
 
 def _with_resonances(aero, fit):
