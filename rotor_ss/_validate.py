@@ -146,6 +146,8 @@ def real_array(name, value, *, minimum=None, strict=False, maximum=None,
         bad = arr <= minimum if strict else arr < minimum
         if np.any(bad):
             raise ValueError(f"{name} must be {what}; got {_show(value)}")
+        if minimum >= 0:
+            arr = arr + 0.0             # -0.0 -> +0.0: numpy refuses a negative-signed scale (normal(0, -0.0))
     if maximum is not None and np.any(arr > maximum):
         raise ValueError(f"{name} must be {what}; got {_show(value)}")
     unit = unit or _unit_of_name(name)

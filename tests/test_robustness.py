@@ -154,6 +154,13 @@ def test_unit_mistakes_warn_naming_the_unit():
         rs.Rotor(9, NU, elastic_axis=-1e-177)
 
 
+def test_a_negative_zero_is_zero():
+    """std = -0.0 passed the check "std >= 0" and then numpy's normal(0, -0.0) raised its own "scale < 0"
+    (hypothesis found it): a bound of zero takes -0.0 as 0."""
+    np.testing.assert_array_equal(rs.random_frequencies(9, -0.0, seed=1), np.ones(9))
+    np.testing.assert_array_equal(rs.random_frequencies(9, -0.0, seed=1, distribution="uniform"), np.ones(9))
+
+
 def test_errors_blame_the_parameter_that_is_wrong():
     """rotor.mistune(1e300) blamed inertia_ratio and response_envelope([]) said 'N'; a class or None where an
     aerodynamic model or a fit is meant gave an AttributeError."""
