@@ -7,13 +7,19 @@ A test module lists what its selected tests need in ``background_jobs(items) -> 
 (``tests/conftest.py`` submits them); the test calls ``result(name)``. A job nobody submitted (the module
 was imported some other way) runs when asked for. Each job gets its own empty folder under one temporary
 directory, removed when the session ends.
+
+Scripts that need no interpreter of their own (``Job(..., script=True)``: the labs, the example, the
+benchmarks' quick modes) run one after another in one shared interpreter (tests/run_scripts.py), each as
+``python script`` would run it: a fresh interpreter costs about 3 s of imports, most of a quick run.
 """
 
 import dataclasses
+import json
 import os
 import pathlib
 import shutil
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -28,6 +34,9 @@ class Job:
     env: dict = dataclasses.field(default_factory=dict)
     cwd: object = None
     timeout: float = 300.0
+    #: ``argv`` is ``(sys.executable, script, args...)`` and the script may share an interpreter with the other
+    #: such scripts (imports done once; each still gets its own folder, environment, argv and exit status)
+    script: bool = False
 
 
 @dataclasses.dataclass(frozen=True)
@@ -36,6 +45,7 @@ class Done:
     seconds: float              # wall time from its start to its end (not its wait in the queue)
     cpu_seconds: float          # user + system time of the process and what it waited for: its own cost,
     folder: pathlib.Path        # whatever runs beside it (what a runtime budget should judge)
+    shared: bool = False        # a script's share of the shared interpreter's run (counted in that run's cost)
 
 
 _pool = None
@@ -82,13 +92,89 @@ def _run(name, job):
     return Done(completed, seconds, usage.ru_utime + usage.ru_stime, folder)
 
 
+def _executor():
+    global _pool
+    if _pool is None:
+        _pool = ThreadPoolExecutor(1, thread_name_prefix="rotor_ss_background")
+    return _pool
+
+
 def submit(name, job):
     """Queue ``job`` under ``name`` (once; a second submission of the name is ignored)."""
-    global _pool
     if name not in _futures:
-        if _pool is None:
-            _pool = ThreadPoolExecutor(1, thread_name_prefix="rotor_ss_background")
-        _futures[name] = _pool.submit(_run, name, job)
+        _futures[name] = _executor().submit(_run, name, job)
+
+
+def submit_all(jobs):
+    """Queue ``jobs`` ({name: Job}) in their order; the scripts among them (``Job.script``) run in one
+    interpreter, queued where the first of them is."""
+    scripts = {name: job for name, job in jobs.items() if job.script and name not in _futures}
+    batch = None
+    for name, job in jobs.items():
+        if name in scripts:
+            if batch is None:
+                batch = _executor().submit(_run_scripts, scripts)
+                _futures[SHARED] = _Part(batch, SHARED)
+            _futures[name] = _Part(batch, name)
+        else:
+            submit(name, job)
+
+
+SHARED = "shared interpreter (start-up and the scripts below)"
+
+
+class _Part:
+    """One script's share of a shared-interpreter run: the future's interface that ``result`` and
+    ``finished`` use."""
+
+    def __init__(self, batch, name):
+        self._batch, self._name = batch, name
+
+    def result(self):
+        return self._batch.result()[self._name]
+
+    def done(self):
+        return self._batch.done()
+
+    def cancelled(self):
+        return self._batch.cancelled()
+
+    def exception(self):
+        return self._batch.exception()
+
+
+def _run_scripts(scripts):
+    """Run ``scripts`` ({name: Job}) in one interpreter (tests/run_scripts.py); {name: Done}, each Done with
+    the script's own exit status, output, wall and CPU time (the interpreter's start-up is in none of them)."""
+    spec, folders = [], {}
+    for name, job in scripts.items():
+        folder = folders[name] = _folder(name)
+        sub = {k: str(v).replace("{folder}", str(folder)) for k, v in job.env.items()}
+        spec.append({"argv": [str(a).replace("{folder}", str(folder)) for a in job.argv[1:]],
+                     "cwd": str(job.cwd or folder), "env": sub,
+                     **{f: str(folder / f"_{f}") for f in ("stdout", "stderr", "status")}})
+    spec_file = _folder("shared interpreter") / "spec.json"
+    spec_file.write_text(json.dumps(spec))
+    driver = Job((sys.executable, str(pathlib.Path(__file__).with_name("run_scripts.py")), str(spec_file)),
+                 cwd=spec_file.parent, timeout=sum(job.timeout for job in scripts.values()),
+                 env={"MPLBACKEND": "Agg"})           # (what a headless machine picks anyway) before any import
+    whole = _run(SHARED, driver)
+    out = {}
+    for (name, job), entry in zip(scripts.items(), spec):
+        status = pathlib.Path(entry["status"])
+        if status.exists():
+            st = json.loads(status.read_text())
+        else:                                        # the interpreter died in or before this script
+            st = {"returncode": whole.process.returncode or -1, "seconds": 0.0, "cpu_seconds": 0.0}
+        read = {f: pathlib.Path(entry[f]).read_text() if pathlib.Path(entry[f]).exists() else "" for f in
+                ("stdout", "stderr")}
+        if not status.exists():
+            read["stderr"] += f"\n[the shared interpreter ended with status {whole.process.returncode}]\n" + \
+                whole.process.stderr
+        proc = subprocess.CompletedProcess(list(job.argv), st["returncode"], read["stdout"], read["stderr"])
+        out[name] = Done(proc, st["seconds"], st["cpu_seconds"], folders[name], shared=True)
+    out[SHARED] = whole
+    return out
 
 
 def result(name, job=None):

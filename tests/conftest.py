@@ -1,5 +1,5 @@
-"""Fixtures shared by the test modules: the cascades of the thesis's tables; the background jobs (slow checks in
-a fresh interpreter, tests/background.py) started when collection ends."""
+"""Fixtures shared by the test modules: the cascades of the thesis's tables; the background jobs (slow checks run
+as subprocesses, tests/background.py) started when collection ends."""
 
 import os
 
@@ -41,10 +41,11 @@ def pytest_collection_finish(session):
         module = getattr(item, "module", None)
         if module is not None:
             by_module.setdefault(module, []).append(item)
+    wanted = {}
     for module, items in by_module.items():
         jobs = getattr(module, "background_jobs", None)
-        for name, job in (jobs(items) if jobs else {}).items():
-            background.submit(name, job)
+        wanted.update(jobs(items) if jobs else {})
+    background.submit_all(wanted)
 
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config):
@@ -54,8 +55,9 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
         if jobs:
             terminalreporter.section("background jobs")
             for name, done in jobs:
-                terminalreporter.write_line(f"{done.cpu_seconds:7.1f} s CPU {done.seconds:7.1f} s wall  {name}")
-            terminalreporter.write_line(f"{sum(d.cpu_seconds for _, d in jobs):7.1f} s CPU in all")
+                terminalreporter.write_line(f"{done.cpu_seconds:7.1f} s CPU {done.seconds:7.1f} s wall  "
+                                            + ("  " if done.shared else "") + name)
+            terminalreporter.write_line(f"{sum(d.cpu_seconds for _, d in jobs if not d.shared):7.1f} s CPU in all")
 
 
 def pytest_sessionfinish(session):

@@ -119,7 +119,7 @@ QUICK = [name for name in SCRIPTS if "--quick" in (BENCHMARKS / name).read_text(
 
 def _benchmark_job(name):
     return background.Job((sys.executable, name, "--quick"), cwd=BENCHMARKS,
-                          env={"ROTOR_SS_PROGRESS": "0", "OPENBLAS_NUM_THREADS": "1"})
+                          env={"ROTOR_SS_PROGRESS": "0", "OPENBLAS_NUM_THREADS": "1"}, script=True)
 
 
 def background_jobs(items):

@@ -189,11 +189,11 @@ def test_bad_input():
 
 
 EXAMPLE = pathlib.Path(__file__).resolve().parents[1] / "examples" / "blade_row_on_flexible_disk.py"
-EXAMPLE_JOB = background.Job((sys.executable, str(EXAMPLE)), timeout=120)
+EXAMPLE_JOB = background.Job((sys.executable, str(EXAMPLE)), timeout=120, script=True)
 
 
 def background_jobs(items):
-    """The example's fresh-interpreter run, beside the other tests (tests/background.py)."""
+    """The example run as a script (as `python example.py` runs it), beside the other tests (tests/background.py)."""
     if any(item.originalname == "test_example_blade_row_on_flexible_disk_runs" for item in items):
         return {"example blade_row_on_flexible_disk": EXAMPLE_JOB}
     return {}

@@ -62,8 +62,9 @@ EXPECTED = {
 
 
 def _lab_job(lab):
-    """The lab as a script in a fresh interpreter, in a folder of its own, Agg backend."""
-    return background.Job((sys.executable, str(lab)), timeout=180,
+    """The lab as a script (as `python lab.py` runs it; in the scripts' shared interpreter), in a folder of its own,
+    Agg backend."""
+    return background.Job((sys.executable, str(lab)), timeout=180, script=True,
                           env={"MPLBACKEND": "Agg", "ROTOR_SS_OUTPUT": "{folder}/figures", "ROTOR_SS_PROGRESS": "0"})
 
 
