@@ -84,6 +84,7 @@ from __future__ import annotations
 import functools
 import math
 import threading
+import typing
 import warnings
 
 import numpy as np
@@ -233,19 +234,22 @@ class _Grid(GlauertCollocation):
         self.nbytes = sum(v.nbytes for v in vars(self).values() if isinstance(v, np.ndarray)) + sum(
             a.nbytes for a in (self._run_eval.data, self._run_eval.indices, self._run_eval.indptr))
 
-    def running_integral(self, k, r_nodes):
+    def running_integral(self, e_run, r_nodes):
         """int_{-2}^{zeta} e^{ikv} r(v) dv at every zeta = x_c - x_q, from r at ``run_nodes``.
 
-        k : (nk,) ; r_nodes : (len(run_nodes),) complex. Returns (nk, n, q).
+        e_run : (nk, len(run_nodes)) complex, e^{ikv} at ``run_nodes``; r_nodes : (len(run_nodes),) complex.
+        Returns (nk, n, q).
         """
-        nk = k.size
-        f = np.exp(1j * k[:, None] * self.run_nodes[None, :]) * r_nodes[None, :]
+        nk = e_run.shape[0]
+        f = e_run * r_nodes[None, :]
         coef = _real_matmul(f.reshape(nk * self._n_panels, RUN_POINTS), self._run_map.T)
         coef = coef.reshape(nk, self._n_panels, RUN_POINTS + 1)
         total = coef.sum(axis=2)                                   # each panel's integral (T_j(1) = 1)
         start = np.cumsum(total, axis=1) - total                   # from -2 to each panel's left end
-        flat = coef.reshape(nk, -1).T
-        out = start[:, self._run_panel] + (self._run_eval @ flat.real + 1j * (self._run_eval @ flat.imag)).T
+        # the real sparse map applied to the real and imaginary parts at once (complex as float pairs)
+        flat = np.ascontiguousarray(coef.reshape(nk, -1).T)
+        inside = (self._run_eval @ flat.view(float)).view(complex)
+        out = start[:, self._run_panel] + inside.T
         return out.reshape(nk, *self.zeta.shape)
 
 
@@ -558,26 +562,27 @@ class WhiteheadCascade:
         nk = k.size
         zeta = grid.zeta                                           # (n, q)
         basis = grid.basis_q
-        # below K_TINY the k -> 0+ limit is used (the difference is O(k log k)); it keeps 1/(ik) finite
-        pos = k > K_TINY
-        mat = _blade_matrix(grid, k).copy()
-        if np.any(pos):
-            e_zeta = (np.exp(-1j * k[pos][:, None] * grid.xc[None, :])[:, :, None]
-                      * np.exp(1j * k[pos][:, None] * grid.xq[None, :])[:, None, :])   # e^{-ik(x - t)}
+        blade = _blade_matrix(grid, k)
+        # below K_TINY the k -> 0+ limit is used (the difference is O(k log k)); it keeps 1/(ik) finite;
+        # k is sorted, so those are the first p0
+        p0 = nk - blade.e_zeta.shape[0]
         # --- the other blades: L_row(zeta) = r(zeta) - i k e^{-ik zeta} [T + int_{-2}^zeta e^{ikv} r(v) dv]
-        lrow = np.broadcast_to(r_zeta, (nk, n, zeta.shape[1])).copy()
-        if np.any(pos):
-            kp1 = k[pos]
-            running = grid.running_integral(kp1, r_nodes)
-            total = self._wake_tail(kern, kp1)[:, None, None] + running
-            lrow[pos] -= 1j * kp1[:, None, None] * e_zeta * total
-        if beta == 0.0 and np.any(~pos):
+        lrow = np.empty((nk, n, zeta.shape[1]), dtype=complex)
+        lrow[:p0] = r_zeta
+        if p0 < nk:
+            kp1 = k[p0:]
+            total = grid.running_integral(blade.e_run, r_nodes)
+            total += self._wake_tail(kern, kp1)[:, None, None]
+            total *= blade.e_zeta
+            total *= -1j * kp1[:, None, None]
+            lrow[p0:] = total + r_zeta
+        if beta == 0.0 and p0 > 0:
             # k -> 0+ at beta = 0: the Abel term of the in-phase row's uniform far field survives
             # (the m = 0 exponential of the lattice sum whose wake side has Im w > 0, lam = 0)
             for ker in kern:
                 if ker.upper:
-                    lrow[~pos] -= 0.5 * ker.wake_exponentials(1)[0][0]
-        mat -= (grid.wq / TWO_PI) * _stacked_times_real(lrow, basis)
+                    lrow[:p0] -= 0.5 * ker.wake_exponentials(1)[0][0]
+        mat = blade.matrix - (grid.wq / TWO_PI) * _stacked_times_real(lrow, basis)
         # Right-hand sides: the upwash the blade's vorticity must induce (normal velocity per U).
         # plunge h/b = 1: v = i k;  pitch alpha = 1 about the LE: v = -1 - i k (x + 1);
         # gust w0/U = 1 convected from midchord, w = e^{-ikx}: the induced upwash cancels it, v = -e^{-ikx}
@@ -716,18 +721,31 @@ class WhiteheadCascade:
         return transfer_gust_axis(out, eta, 0.0)
 
 
-_BLADE_BYTES = 2 ** 26     # the blade's own matrices kept (all cascades), oldest dropped first
+_BLADE_BYTES = 2 ** 26     # the blade's own matrices and phase factors kept (all cascades), oldest dropped first
 _BLADE = {}
 _BLADE_KEPT = [0]          # their bytes, kept count of (a sum over thousands of single-k entries per insert was slow)
 _BLADE_LOCK = threading.Lock()
 
 
+class _Blade(typing.NamedTuple):
+    """What a block of sorted k on one grid needs that depends on neither the geometry nor beta (read-only
+    arrays; ``e_zeta`` and ``e_run`` for the k above K_TINY only, the last of the block)."""
+    matrix: np.ndarray      # (nk, n, n) the blade's own part of the collocation matrix
+    e_zeta: np.ndarray      # (nk+, n, q) e^{-ik(x - t)} at grid.zeta
+    e_run: np.ndarray       # (nk+, len(grid.run_nodes)) e^{ikv} at grid.run_nodes
+
+    @property
+    def nbytes(self):
+        return sum(a.nbytes for a in self)
+
+
 def _blade_matrix(grid, k):
-    """The blade's own part of the collocation matrix for a block of k on ``grid``: (nk, n, n), read-only.
+    """The blade's own part of the collocation matrix for a block of sorted k on ``grid`` (a :class:`_Blade`).
 
     1/zeta (exact), A(zeta) log|zeta| (exact), B(zeta) (midpoint). It depends on the resolution and k
     alone, not on the geometry or beta, so every phase angle of a cascade, and every cascade of a map
-    on the same k grid, shares it (kept by (n, k); a fit's nine angles solved it nine times before).
+    on the same k grid, shares it (kept by (n, k); a fit's nine angles solved it nine times before), and
+    with it the phase factors of the other blades' kernel, which depend on k and the grid alone as well.
     """
     key = (grid.n, k.tobytes())
     with _BLADE_LOCK:
@@ -738,24 +756,27 @@ def _blade_matrix(grid, k):
     n, nk, basis = grid.n, k.size, grid.basis_q
     mat = np.broadcast_to(grid.iso.astype(complex), (nk, n, n)).copy()
     pos = k > K_TINY
+    kp = k[pos][:, None, None]
+    e_t = np.exp(1j * k[pos][:, None] * grid.xq[None, :])                # e^{ikt}, (nk, q)
+    e_x = np.exp(-1j * k[pos][:, None] * grid.xc[None, :])               # e^{-ikx}, (nk, n)
+    e_zeta = e_x[:, :, None] * e_t[:, None, :]                            # e^{-ik(x - t)}
+    e_run = np.exp(1j * k[pos][:, None] * grid.run_nodes[None, :])
     if np.any(pos):
-        kp = k[pos][:, None, None]
-        e_t = np.exp(1j * k[pos][:, None] * grid.xq[None, :])                # e^{ikt}, (nk, q)
-        e_x = np.exp(-1j * k[pos][:, None] * grid.xc[None, :])               # e^{-ikx}, (nk, n)
-        e_zeta = e_x[:, :, None] * e_t[:, None, :]                            # e^{-ik(x - t)}
         logpart = _real_matmul(grid.log_map, e_t[:, :, None] * basis[None])
         mat[pos] += (1j * kp / TWO_PI) * e_x[:, :, None] * logpart
         si, ci = special.sici(kp * grid.abs_zeta[None])
         bker = -1j * kp * e_zeta * (ci - grid.log_abs_zeta[None] + 1j * (0.5 * np.pi + grid.sign_zeta[None] * si))
         mat[pos] -= (grid.wq / TWO_PI) * _stacked_times_real(bker, basis)
-    mat.setflags(write=False)
+    blade = _Blade(mat, e_zeta, e_run)
+    for a in blade:
+        a.setflags(write=False)
     with _BLADE_LOCK:
         old = _BLADE.pop(key, None)              # another thread may have made it meanwhile
-        _BLADE_KEPT[0] += mat.nbytes - (0 if old is None else old.nbytes)
-        _BLADE[key] = mat
+        _BLADE_KEPT[0] += blade.nbytes - (0 if old is None else old.nbytes)
+        _BLADE[key] = blade
         while len(_BLADE) > 1 and _BLADE_KEPT[0] > _BLADE_BYTES:
             _BLADE_KEPT[0] -= _BLADE.pop(next(iter(_BLADE))).nbytes
-    return mat
+    return blade
 
 
 def _isolated_loads(k):
