@@ -146,14 +146,14 @@ class _Part:
 def _run_scripts(scripts):
     """Run ``scripts`` ({name: Job}) in one interpreter (tests/run_scripts.py); {name: Done}, each Done with
     the script's own exit status, output, wall and CPU time (the interpreter's start-up is in none of them)."""
-    spec, folders = [], {}
-    for name, job in scripts.items():
+    spec, folders, own = [], {}, _folder("shared interpreter")      # (the scripts' output files go in own)
+    for i, (name, job) in enumerate(scripts.items()):
         folder = folders[name] = _folder(name)
         sub = {k: str(v).replace("{folder}", str(folder)) for k, v in job.env.items()}
         spec.append({"argv": [str(a).replace("{folder}", str(folder)) for a in job.argv[1:]],
                      "cwd": str(job.cwd or folder), "env": sub,
-                     **{f: str(folder / f"_{f}") for f in ("stdout", "stderr", "status")}})
-    spec_file = _folder("shared interpreter") / "spec.json"
+                     **{f: str(own / f"{i}.{f}") for f in ("stdout", "stderr", "status")}})
+    spec_file = own / "spec.json"
     spec_file.write_text(json.dumps(spec))
     driver = Job((sys.executable, str(pathlib.Path(__file__).with_name("run_scripts.py")), str(spec_file)),
                  cwd=spec_file.parent, timeout=sum(job.timeout for job in scripts.values()),

@@ -2,6 +2,7 @@
 as subprocesses, tests/background.py) started when collection ends."""
 
 import os
+import resource
 
 # One BLAS thread per process: the suite runs the in-process tests and a background job side by side on a
 # 2-core machine, and the small matrices of these tests lose more to oversubscribed BLAS threads than they
@@ -49,7 +50,7 @@ def pytest_collection_finish(session):
 
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config):
-    """With -v: what each background job cost (the suite's time budget is shared with them)."""
+    """With -v: what each background job and this process cost (the suite's time budget is shared by them)."""
     if config.option.verbose > 0:
         jobs = background.finished()
         if jobs:
@@ -58,6 +59,8 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
                 terminalreporter.write_line(f"{done.cpu_seconds:7.1f} s CPU {done.seconds:7.1f} s wall  "
                                             + ("  " if done.shared else "") + name)
             terminalreporter.write_line(f"{sum(d.cpu_seconds for _, d in jobs if not d.shared):7.1f} s CPU in all")
+        own = resource.getrusage(resource.RUSAGE_SELF)
+        terminalreporter.write_line(f"{own.ru_utime + own.ru_stime:7.1f} s CPU in this process (the tests run here)")
 
 
 def pytest_sessionfinish(session):

@@ -49,17 +49,28 @@ def tuned_flutter_json(capsys):
 
 
 # ------------------------------------------------------------------------------------ demo
-def test_demo_prints_the_flutter_table_and_writes_its_figures(capsys, tmp_path):
-    """The README's main job: tuned, one blade and alternate 5 % flutter of the thesis's rotor, with figures."""
-    out_dir = tmp_path / "out"
-    status, out, err = run(capsys, "demo", "--out", str(out_dir))
+CONSOLE_SCRIPT = pathlib.Path(sys.executable).with_name("rotor-ss")
+#: `rotor-ss demo` as the README runs it: the installed entry point (or, without one, the same main()), in a
+#: fresh interpreter and a folder of its own
+DEMO_JOB = background.Job(((str(CONSOLE_SCRIPT),) if CONSOLE_SCRIPT.exists() else
+                           (sys.executable, "-c", "import sys; from rotor_ss.app.cli import main; sys.exit(main())"))
+                          + ("demo", "--out", "{folder}/out"), timeout=180)
+
+def test_demo_prints_the_flutter_table_and_writes_its_figures():
+    """The README's main job: tuned, one blade and alternate 5 % flutter of the thesis's rotor, with figures, run
+    as the README runs it (the installed console script, a fresh interpreter, beside the other tests)."""
+    done = background.result("rotor-ss demo", DEMO_JOB)
+    status, out, err, out_dir = done.process.returncode, done.process.stdout, done.process.stderr, done.folder / "out"
     print(out)
     assert status == 0, err
+    assert "Traceback" not in err
     for name in ("tuned", "one blade", "alternate"):
         assert name in out
     assert "u_bar" in out and "k" in out
-    # the tuned flutter point of the least-squares model, and the thesis's changes beside the toolkit's
-    assert "2.478" in out and "0.393" in out
+    # the tuned flutter point of the least-squares model, 1 nodal diameter forward, and the thesis's changes
+    # beside the toolkit's
+    tuned = next(line for line in out.splitlines() if line.startswith("tuned "))
+    assert tuned.split()[1:7] == ["2.4782", "0.3933", "0.9747", "1", "forward", "+40"], tuned
     assert "+19%/-18%" in out and "+61%/-40%" in out
     figures = sorted(p.name for p in out_dir.iterdir())
     assert figures == sorted(["flutter_locus_tuned.png", "flutter_locus_one_blade.png", "flutter_locus_alternate.png",
@@ -67,7 +78,7 @@ def test_demo_prints_the_flutter_table_and_writes_its_figures(capsys, tmp_path):
     for name in figures:
         data = (out_dir / name).read_bytes()
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
-    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".rotor_ss_")]      # no temporary left
+    assert not [p for p in done.folder.iterdir() if p.name.startswith(".rotor_ss_")]      # no temporary left
 
 
 def test_demo_json(capsys, tmp_path):
@@ -107,29 +118,15 @@ def test_json_stays_strict_json_without_a_result(capsys):
                       allow_nan=False) == '{"a": null, "b": [1.0, null], "c": [[0.0, 1.0]]}'
 
 
-CONSOLE_SCRIPT = pathlib.Path(sys.executable).with_name("rotor-ss")
-CONSOLE_JOB = background.Job((str(CONSOLE_SCRIPT), "flutter", "--json"), timeout=120)
-
-
 def background_jobs(items):
-    """The console script's run and the signalled reports, beside the other tests (tests/background.py)."""
+    """The README's main job and the signalled reports, beside the other tests (tests/background.py)."""
     names = {item.originalname for item in items}
     jobs = {}
-    if CONSOLE_SCRIPT.exists() and "test_console_script_runs" in names:
-        jobs["rotor-ss flutter --json"] = CONSOLE_JOB
+    if "test_demo_prints_the_flutter_table_and_writes_its_figures" in names:
+        jobs["rotor-ss demo"] = DEMO_JOB
     if "test_signals_during_reproduce_leave_no_debris" in names:
         jobs["signals during reproduce"] = SIGNAL_JOB
     return jobs
-
-
-def test_console_script_runs():
-    """The installed entry point (what README and CI call)."""
-    if not CONSOLE_SCRIPT.exists():
-        pytest.skip(f"console script not installed next to {sys.executable}")
-    res = background.result("rotor-ss flutter --json", CONSOLE_JOB).process
-    assert res.returncode == 0, res.stderr
-    d = json.loads(res.stdout)
-    assert d["nodal_diameter"] == 1 and d["direction"] == "forward"
 
 
 # ------------------------------------------------------------------------------------ flutter
@@ -542,37 +539,54 @@ def test_atomic_directory_all_or_nothing(tmp_path, monkeypatch):
 
 
 _SIGNAL_DRIVER = """
-import json, os, pathlib, signal, subprocess, sys, time
+import json, os, pathlib, signal, sys, time, traceback
 # a shell that started the suite in the background set SIGINT to ignored, and children inherit that (the CLI
 # then rightly leaves Ctrl-C alone); a handler here is reset to the default in the children
 signal.signal(signal.SIGINT, signal.default_int_handler)
+os.environ.update(MPLBACKEND="Agg", ROTOR_SS_PROGRESS="0")
+from rotor_ss.app import cli          # imported once: each report runs in a forked copy of this interpreter
 base = pathlib.Path(sys.argv[1])
-code = "import sys; from rotor_ss.app import cli; sys.exit(cli.main(sys.argv[1:]))"
-env = dict(os.environ, MPLBACKEND="Agg", ROTOR_SS_PROGRESS="0")
 jobs = {}
 for name in ("SIGTERM", "SIGHUP", "SIGINT"):
     folder = base / name
     folder.mkdir()
-    jobs[name] = (folder, subprocess.Popen([sys.executable, "-c", code, "reproduce", "--out", str(folder / "report")],
-                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
-                                           cwd=folder))
-pending, early, deadline = dict(jobs), {}, time.monotonic() + 150
+    err = base / (name + ".stderr")
+    pid = os.fork()
+    if pid == 0:                      # the child: `rotor-ss reproduce --out folder/report` run in folder
+        code = 1
+        try:
+            os.chdir(folder)
+            os.dup2(os.open(os.devnull, os.O_WRONLY), 1)
+            os.dup2(os.open(err, os.O_WRONLY | os.O_CREAT), 2)
+            code = cli.main(["reproduce", "--out", str(folder / "report")])
+        except SystemExit as exc:
+            code = exc.code if isinstance(exc.code, int) else 1
+        except BaseException:
+            traceback.print_exc()
+        finally:
+            sys.stderr.flush()
+            os._exit(code)
+    jobs[name] = (folder, pid, err)
+pending, early, status, deadline = dict(jobs), {}, {}, time.monotonic() + 150
 while pending and time.monotonic() < deadline:
-    for name, (folder, proc) in list(pending.items()):
+    for name, (folder, pid, err) in list(pending.items()):
         if any(p.name.startswith(".rotor_ss_") for p in folder.iterdir()):
-            proc.send_signal(getattr(signal, name))          # once the report's temporary directory exists
+            os.kill(pid, getattr(signal, name))              # once the report's temporary directory exists
             del pending[name]
-        elif proc.poll() is not None:
-            early[name] = True
-            del pending[name]
+        else:
+            done, st = os.waitpid(pid, os.WNOHANG)
+            if done:
+                early[name], status[name] = True, os.waitstatus_to_exitcode(st)
+                del pending[name]
     time.sleep(0.05)
 result = {}
-for name, (folder, proc) in jobs.items():
+for name, (folder, pid, err) in jobs.items():
     if name in pending:
-        proc.kill()
-    out, err = proc.communicate(timeout=150)
-    result[name] = {"signalled": name not in pending and name not in early, "status": proc.returncode,
-                    "stderr": err[-3000:], "left": sorted(p.name for p in folder.iterdir())}
+        os.kill(pid, signal.SIGKILL)
+    if name not in status:
+        status[name] = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
+    result[name] = {"signalled": name not in pending and name not in early, "status": status[name],
+                    "stderr": err.read_text()[-3000:], "left": sorted(p.name for p in folder.iterdir())}
 print(json.dumps(result))
 """
 SIGNAL_JOB = background.Job((sys.executable, "-c", _SIGNAL_DRIVER, "{folder}"), timeout=300)
@@ -581,8 +595,8 @@ SIGNAL_JOB = background.Job((sys.executable, "-c", _SIGNAL_DRIVER, "{folder}"), 
 def test_signals_during_reproduce_leave_no_debris():
     """SIGTERM or SIGHUP during `reproduce` left a hidden temporary directory beside the output, and SIGINT
     printed a long traceback. Each now prints one line, exits with 128 + the signal number and leaves the
-    folder as it was (fresh interpreters signalled once the report's temporary directory exists; run beside
-    the other tests, tests/background.py)."""
+    folder as it was (three copies of one interpreter that imported the CLI, forked and signalled once the
+    report's temporary directory exists; run beside the other tests, tests/background.py)."""
     done = background.result("signals during reproduce", SIGNAL_JOB).process
     assert done.returncode == 0, done.stderr[-3000:]
     result = json.loads(done.stdout)

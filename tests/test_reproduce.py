@@ -1,9 +1,10 @@
 """`rotor-ss reproduce`: the report holds every comparable printed number of thesis Tables 1-11 and report 001
 Tables 2 and 4 with the document's value and the deviation, says which tables are lost (and gives the
 toolkit's values), and every listed figure exists. Run once per session, with --quick (the figures' curves on
-coarser grids; every compared number is the full report's), in a fresh interpreter beside the other tests."""
+coarser grids; every compared number is the full report's), beside the other tests (tests/background.py)."""
 
 import json
+import pathlib
 import sys
 
 import numpy as np
@@ -17,10 +18,11 @@ from . import background
 
 
 def _report_job():
-    """`rotor-ss reproduce --json --quick` in a fresh interpreter (coarser figure curves, the same numbers)."""
-    code = "import sys; from rotor_ss.app import cli; sys.exit(cli.main(sys.argv[1:]))"
-    return background.Job((sys.executable, "-c", code, "reproduce", "--out", "{folder}/report", "--json", "--quick"),
-                          env={"MPLBACKEND": "Agg", "ROTOR_SS_PROGRESS": "0"}, timeout=600)
+    """`rotor-ss reproduce --json --quick` (coarser figure curves, the same numbers), run as a script in the
+    background scripts' shared interpreter."""
+    return background.Job((sys.executable, str(pathlib.Path(__file__).with_name("cli_main.py")), "reproduce", "--out",
+                           "{folder}/report", "--json", "--quick"),
+                          env={"MPLBACKEND": "Agg", "ROTOR_SS_PROGRESS": "0"}, timeout=600, script=True)
 
 
 def background_jobs(items):
