@@ -126,19 +126,29 @@ class MistuningModel:
 
     def check_frequencies(self, frequency_ratios):
         """Validate a batch of blade frequencies: shape (R, N), > 0 (a single (N,) row is allowed)."""
+        try:
+            shape = np.shape(frequency_ratios)
+        except (ValueError, TypeError):      # ragged: real_array names it
+            shape = ()
+        if len(shape) == 2:                  # the work first: checking 1e7 rows element by element takes seconds
+            self._check_work(shape[0])
         g = real_array("frequency_ratios", frequency_ratios, minimum=0.0, strict=True, ndim=(1, 2),
                        allowed="finite and > 0 (blade frequencies omega_j / omega_0)")
         g = np.atleast_2d(g)
         if g.shape[1] != self.n_blades:
             raise ValueError(f"frequency_ratios must have one column per blade, shape (n_rotors, "
                              f"{self.n_blades}); got shape {g.shape}")
+        self._check_work(g.shape[0])
+        return g
+
+    def _check_work(self, n_rotors):
+        """Refuse a batch of ``n_rotors`` members beyond the eigenvalue work and memory limits."""
         n_q = self.n_blades * self.rotor.n_dof
         # each member: structural matrices (n_q x n_q), and at least one state matrix and its eigenvalues
         n_x = 2 * n_q + (0 if self.fit is None else self.fit.n_lag * n_q)
-        check_eig_work(f"{g.shape[0]} mistuned rotors of {self.n_blades} blades ({n_x} states)", n_x, g.shape[0],
-                       extra_memory=8.0 * g.shape[0] * 3 * n_q ** 2,
+        check_eig_work(f"{n_rotors} mistuned rotors of {self.n_blades} blades ({n_x} states)", n_x, n_rotors,
+                       extra_memory=8.0 * n_rotors * 3 * n_q ** 2,
                        advice="use fewer rotors (frequency_ratios rows, n_samples) per call")
-        return g
 
     def member(self, frequency_ratio):
         """The Rotor of one member (coupling and uniform damping are not part of a Rotor)."""
