@@ -94,16 +94,16 @@ def test_demo_json(capsys, tmp_path):
     assert not list(tmp_path.iterdir())                                               # --no-figures
 
 
-def test_demo_with_divergence_instead_of_flutter(capsys):
+def test_demo_with_divergence_instead_of_flutter():
     """Regression: Theodorsen's isolated airfoils about midchord diverge (frequency zero, k = 0) near
     u_bar = sqrt(nu / (2 A_D(0))) = 9.28; the demo's change of k against the tuned rotor is then undefined
     (it divided by k = 0 and crashed), and is reported as null / '-'."""
-    d = run_json(capsys, "demo", "--no-figures", "--aero", "theodorsen")
+    d = background_json("demo", "--no-figures", "--aero", "theodorsen", "--json")
     rows = {r["case"]: r for r in d["flutter"]}
     assert all(r["kind"] == "divergence" and r["k_change"] is None for r in rows.values())
     assert rows["tuned"]["u_bar"] == pytest.approx(np.sqrt(86.2 / (2 * 0.5)), rel=2e-3)
     assert rows["one blade"]["u_bar_change"] == pytest.approx(0.0, abs=1e-9)   # stiffness unchanged (3-24)
-    status, out, err = run(capsys, "demo", "--no-figures", "--aero", "theodorsen")
+    status, out, err, _ = background_run("demo", "--no-figures", "--aero", "theodorsen")
     assert status == 0, err
     assert out.count("divergence") == 3
 
@@ -118,14 +118,58 @@ def test_json_stays_strict_json_without_a_result(capsys):
                       allow_nan=False) == '{"a": null, "b": [1.0, null], "c": [[0.0, 1.0]]}'
 
 
+#: The slower commands of some tests, run beside the other tests (tests/background.py) in the scripts' shared
+#: interpreter as `rotor-ss ...` runs them (tests/cli_main.py); each test reads its runs with ``background_run``.
+BACKGROUND_RUNS = {
+    "test_demo_with_divergence_instead_of_flutter": [("demo", "--no-figures", "--aero", "theodorsen", "--json"),
+                                                     ("demo", "--no-figures", "--aero", "theodorsen")],
+    "test_flutter_blades_option_and_exact_check": [("flutter", "--blades", "5", "--mistuning", "one", "--exact",
+                                                    "--figure", "{folder}/locus.png", "--json"),
+                                                   ("flutter", "--mistuning", "alternate")],
+    "test_flutter_mach_json_carries_mach_and_the_side_of_the_nearest_resonance": [
+        ("flutter", "--mach", "0.5", "--u-min", "2", "--u-max", "5", "--json")],
+    "test_forced_and_impulse_mach_fit_the_window_about_their_frequency": [
+        ("forced", "--mach", "0.5", "--u-bar", "4", "--points", "101", "--json"),
+        ("forced", "--mach", "0.5", "--u-bar", "3.3", "--points", "401", "--json"),
+        ("impulse", "--mach", "0.5", "--u-bar", "4", "--points", "200", "--tau-max", "100", "--json"),
+        ("impulse", "--mach", "0.5", "--u-bar", "3.3", "--points", "200", "--tau-max", "100", "--json"),
+        ("forced", "--mach", "0.5", "--u-bar", "2.4")],
+    "test_demo_mach_tuned_and_mistuned_by_both_routes": [
+        ("demo", "--mach", "0.5", "--blades", "3", "--no-figures", "--u-min", "2", "--u-max", "8", "--json")],
+    "test_flutter_exact_divergence_tells_one_story": [("flutter", "--stagger", "0", "--exact")],
+}
+
+
+def _cli_job(argv):
+    return background.Job((sys.executable, str(ROOT / "tests" / "cli_main.py"), *argv),
+                          env={"ROTOR_SS_PROGRESS": "0"}, timeout=300, script=True)
+
+
+def background_run(*argv):
+    """`rotor-ss argv...` as run in the background: (exit status, stdout, stderr, its folder)."""
+    done = background.result("rotor-ss " + " ".join(argv), _cli_job(argv))
+    return done.process.returncode, done.process.stdout, done.process.stderr, done.folder
+
+
+def background_json(*argv):
+    """The one JSON object of a background run (``--json`` given), parsed strictly, its status 0."""
+    status, out, err, _ = background_run(*argv)
+    assert status == 0, err
+    return json.loads(out, parse_constant=_no_nan)
+
+
 def background_jobs(items):
-    """The README's main job and the signalled reports, beside the other tests (tests/background.py)."""
+    """The README's main job, the signalled reports and the slower commands, beside the other tests
+    (tests/background.py)."""
     names = {item.originalname for item in items}
     jobs = {}
     if "test_demo_prints_the_flutter_table_and_writes_its_figures" in names:
         jobs["rotor-ss demo"] = DEMO_JOB
     if "test_signals_during_reproduce_leave_no_debris" in names:
         jobs["signals during reproduce"] = SIGNAL_JOB
+    for test, runs in BACKGROUND_RUNS.items():
+        if test in names:
+            jobs.update({"rotor-ss " + " ".join(argv): _cli_job(argv) for argv in runs})
     return jobs
 
 
@@ -150,13 +194,13 @@ def test_flutter_mistuning_options(capsys, mistuning, nd):
     assert d["u_bar"] > tuned["u_bar"] and d["k"] < tuned["k"]
 
 
-def test_flutter_blades_option_and_exact_check(capsys, tmp_path):
-    figure = tmp_path / "locus.png"
-    d = run_json(capsys, "flutter", "--blades", "5", "--mistuning", "one", "--exact", "--figure", str(figure))
+def test_flutter_blades_option_and_exact_check():
+    argv = ("flutter", "--blades", "5", "--mistuning", "one", "--exact", "--figure", "{folder}/locus.png", "--json")
+    d = background_json(*argv)
     assert d["config"]["rotor"]["blades"] == 5
     assert abs(d["u_bar"] / d["exact"]["u_bar"] - 1) < 0.003
-    assert figure.read_bytes()[:4] == b"\x89PNG"
-    status, out, err = run(capsys, "flutter", "--mistuning", "alternate")
+    assert (background_run(*argv)[3] / "locus.png").read_bytes()[:4] == b"\x89PNG"
+    status, out, err, _ = background_run("flutter", "--mistuning", "alternate")
     assert status == 0 and "flutter at u_bar = 3.85" in out and "forward" in out
 
 
@@ -642,11 +686,11 @@ def test_mach_option_is_not_offered_without_aerodynamics(capsys):
         assert "--mach" not in capsys.readouterr().out
 
 
-def test_flutter_mach_json_carries_mach_and_the_side_of_the_nearest_resonance(capsys):
+def test_flutter_mach_json_carries_mach_and_the_side_of_the_nearest_resonance():
     """`rotor-ss flutter --mach 0.5 --json` (issue 11): the thesis rotor at M = 0.5 flutters in the 80 deg
     forward wave at u_bar 3.479 (the frequency-domain route with the exact coefficients), below that wave's
     resonance k = 0.8124 of (C16); the StateSpace route (windowed fit, error <= 1e-3) agrees within 0.5 %."""
-    d = run_json(capsys, "flutter", "--mach", "0.5", "--u-min", "2", "--u-max", "5")
+    d = background_json("flutter", "--mach", "0.5", "--u-min", "2", "--u-max", "5", "--json")
     assert d["mach"] == 0.5 and d["kind"] == "flutter" and d["method"] == "frequency-domain"
     assert d["interblade_phase_deg"] == pytest.approx(80.0) and d["direction"] == "forward"
     assert d["resonance"]["beta_deg"] == pytest.approx(80.0) and d["resonance"]["mode"] == 0
@@ -687,35 +731,37 @@ def test_fit_mach_names_the_resonances_it_crosses_on_stderr(capsys):
     assert "beta = 40 deg, mode m = 0 resonates at k = 0.406216" in err
 
 
-def test_forced_and_impulse_mach_fit_the_window_about_their_frequency(capsys):
+def test_forced_and_impulse_mach_fit_the_window_about_their_frequency():
     """forced / impulse at M = 0.5 fit on the resonance-free window about k = omega / u_bar (docs/theory.md
     (C23)): the window holds k and keeps 25 % from every resonance of the rotor's waves; the half-power
     damping (4-15) matches the eigenvalue damping of the forced mode. Where k sits on a cusp the error
     names the resonance and the nearest --u-bar that keeps clear. The impulse ring-down decays below the
     flutter speed of M = 0.5 (u_bar 3.479) and grows above it."""
-    status, out, err = run(capsys, "forced", "--mach", "0.5", "--u-bar", "4", "--points", "101", "--json")
+    status, out, err, _ = background_run("forced", "--mach", "0.5", "--u-bar", "4", "--points", "101", "--json")
     d = json.loads(out, parse_constant=_no_nan)
     assert status == 1 and d["stable"] is False       # above the flutter speed 3.479: no steady state (issue 14)
     lo, hi = d["fit"]["k_range"]
     assert d["mach"] == 0.5 and lo <= 0.25 <= hi and d["fit"]["max_error"] <= 1e-3
     assert hi <= 0.75 * _k_res(40.0) + 1e-12
-    d = run_json(capsys, "forced", "--mach", "0.5", "--u-bar", "3.3", "--points", "401")    # below it
+    d = background_json("forced", "--mach", "0.5", "--u-bar", "3.3", "--points", "401", "--json")    # below it
     assert d["stable"] is True and abs(d["half_power_damping"] / d["eigenvalue_damping"] - 1) < 0.15
     # the ring-down decays below the flutter speed 3.479 of M = 0.5 and grows above it
-    d = run_json(capsys, "impulse", "--mach", "0.5", "--u-bar", "4", "--points", "200", "--tau-max", "100")
+    d = background_json("impulse", "--mach", "0.5", "--u-bar", "4", "--points", "200", "--tau-max", "100", "--json")
     assert d["mach"] == 0.5 and d["fit"]["k_range"] == [lo, hi] and d["decay_rate"] < 0
-    d = run_json(capsys, "impulse", "--mach", "0.5", "--u-bar", "3.3", "--points", "200", "--tau-max", "100")
+    d = background_json("impulse", "--mach", "0.5", "--u-bar", "3.3", "--points", "200", "--tau-max", "100",
+                        "--json")
     assert d["fit"]["k_range"][0] <= 1 / 3.3 <= d["fit"]["k_range"][1] and d["decay_rate"] > 0
-    status, out, err = run(capsys, "forced", "--mach", "0.5", "--u-bar", "2.4")
+    status, out, err, _ = background_run("forced", "--mach", "0.5", "--u-bar", "2.4")
     assert status == 2 and out == "" and len(err.strip().splitlines()) == 1
     assert "acoustic resonance beta = 40 deg" in err and "nearest --u-bar" in err
 
 
-def test_demo_mach_tuned_and_mistuned_by_both_routes(capsys):
+def test_demo_mach_tuned_and_mistuned_by_both_routes():
     """demo --mach: the three rotors at M = 0.5 (here N = 3, whose waves 0, +-120 deg flutter in the forward
     120 deg one); the frequency-domain and StateSpace routes agree within 0.5 % and mistuning raises the flutter
     speed (thesis Section 3.3)."""
-    d = run_json(capsys, "demo", "--mach", "0.5", "--blades", "3", "--no-figures", "--u-min", "2", "--u-max", "8")
+    d = background_json("demo", "--mach", "0.5", "--blades", "3", "--no-figures", "--u-min", "2", "--u-max", "8",
+                        "--json")
     rows = {r["case"]: r for r in d["flutter"]}
     assert d["mach"] == 0.5 and set(rows) == {"tuned", "one blade", "alternate"}
     for r in rows.values():
@@ -725,10 +771,10 @@ def test_demo_mach_tuned_and_mistuned_by_both_routes(capsys):
     assert rows["one blade"]["u_bar"] > rows["tuned"]["u_bar"]
 
 
-def test_flutter_exact_divergence_tells_one_story(capsys):
+def test_flutter_exact_divergence_tells_one_story():
     """`flutter --stagger 0 --exact`: both routes find the divergence (k = 0); the text compared the two k by
     dividing by the exact k = 0 (a ZeroDivisionError after half the output). The changes are '-' where undefined."""
-    status, out, err = run(capsys, "flutter", "--stagger", "0", "--exact")
+    status, out, err, _ = background_run("flutter", "--stagger", "0", "--exact")
     assert status == 0, err
     assert "divergence (frequency zero) at u_bar" in out
     line = next(ln for ln in out.splitlines() if "exact coefficients" in ln)
