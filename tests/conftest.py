@@ -35,7 +35,7 @@ def pytest_collection_finish(session):
 
     Under pytest-xdist every worker collects every test but runs a share of them: there the jobs run when
     their test asks."""
-    if os.environ.get("PYTEST_XDIST_WORKER"):
+    if os.environ.get("PYTEST_XDIST_WORKER") or session.config.option.collectonly:
         return
     by_module = {}
     for item in session.items:

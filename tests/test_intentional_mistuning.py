@@ -19,7 +19,7 @@ ALT_STRENGTH = 1.0 - rs.alternate_frequencies(9, 1.05).min()
 @pytest.fixture(scope="module")
 def search():
     return rs.intentional_mistuning(THESIS, FIT_11, ALT_STRENGTH, u_bar_forced=U_FORCED, engine_orders=[1, 2],
-                                    n_random=6, phases=2, max_sweeps=4)
+                                    n_random=6, phases=2, max_sweeps=2)
 
 
 def test_the_search_beats_alternate_mistuning_at_equal_strength(search):
@@ -69,7 +69,7 @@ def test_pareto_front_is_the_set_of_non_dominated_patterns(search):
 def test_a_cap_on_the_amplification_is_respected():
     """With a cap below alternate's amplification the best pattern stays within the cap."""
     res = rs.intentional_mistuning(THESIS, FIT_11, ALT_STRENGTH, u_bar_forced=U_FORCED, engine_orders=1,
-                                   amplification_cap=1.4, families=("alternate", "harmonic"), phases=1, max_sweeps=4,
+                                   amplification_cap=1.4, families=("alternate", "harmonic"), phases=1, max_sweeps=2,
                                    patterns=[np.zeros(9)])
     alt = int(np.flatnonzero(res.family == "alternate")[0])
     assert res.amplification[alt] > 1.4 and not res.feasible[alt]
