@@ -248,9 +248,10 @@ def test_property_random_inputs_give_a_finite_result_or_a_named_error(n, nu, gam
 
 _REPO = pathlib.Path(rs.__file__).resolve().parents[1]
 #: Python started in a folder holding a link named rotor_ss to the repository (as a clone in ./rotor_ss/ is)
+#: (import's own resolution, find_spec, without running the package: which rotor_ss ``import rotor_ss`` loads)
 _IMPORT_JOB = background.Job(argv=("sh", "-c", f'ln -s "{_REPO}" rotor_ss && exec "{sys.executable}" -c '
-                                               '"import rotor_ss; print(rotor_ss.WhiteheadCascade.__name__, '
-                                               'rotor_ss.__file__)"'), timeout=120.0)
+                                               '"import importlib.util; s = importlib.util.find_spec(\'rotor_ss\'); '
+                                               'print(type(s.loader).__name__, s.origin)"'), timeout=120.0)
 
 
 def _finder_install():
@@ -274,8 +275,8 @@ def test_the_installed_package_wins_over_a_folder_named_rotor_ss():
                     "to check it")
     out = background.result("import from the parent folder", _IMPORT_JOB).process
     assert out.returncode == 0, out.stderr
-    name, path = out.stdout.split()
-    assert name == "WhiteheadCascade" and pathlib.Path(path).resolve() == _REPO / "rotor_ss" / "__init__.py"
+    loader, path = out.stdout.split()          # a namespace package has no origin ("None") and its own loader
+    assert loader == "SourceFileLoader" and pathlib.Path(path).resolve() == _REPO / "rotor_ss" / "__init__.py"
 
 
 def test_exact_coefficient_and_sample_counts_are_bounded():

@@ -121,6 +121,15 @@ def _bernoulli_polynomials(x, n_max):
     return out
 
 
+@functools.lru_cache(maxsize=4)
+def _series_weights(n_max):
+    """(2 pi i)^(n-1) / n! for n = 1..n_max, read-only (scipy's factorial cost a tenth of a row kernel)."""
+    n = np.arange(1, n_max + 1)
+    out = (TWO_PI * 1j) ** (n - 1) / special.factorial(n)
+    out.flags.writeable = False
+    return out
+
+
 @functools.lru_cache(maxsize=1)
 def _gauss_legendre_16():
     """numpy's 16-point Gauss-Legendre rule, read-only: computed once (1 ms a call, one call per solve)."""
@@ -142,9 +151,8 @@ class _RowKernel:
         # the wake (zeta < 0) lies where Im w > 0 when Im(1/d) < 0, else where Im w < 0
         self.upper = (-1.0 / self.d).imag > 0
         bn = _bernoulli_polynomials(self.beta / TWO_PI, self.SERIES_TERMS)
-        n = np.arange(1, self.SERIES_TERMS + 1)
         # K - 1/zeta = (2 pi i / d) sum_n B_n(x) (2 pi i w)^(n-1) / n!   (|w| < 1)
-        self._series = (TWO_PI * 1j / self.d) * bn * (TWO_PI * 1j) ** (n - 1) / special.factorial(n)
+        self._series = (TWO_PI * 1j / self.d) * bn * _series_weights(self.SERIES_TERMS)
 
     def regular(self, zeta):
         """K(zeta) - 1/zeta for real zeta (the blade's own 1/zeta removed)."""
