@@ -1,8 +1,12 @@
 """The README's first two commands are the ones CI runs (.ci/run), so that a missing install step
 fails in CI and not on a user's machine."""
 
+import json
 import pathlib
 import re
+import sys
+
+from . import background
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
@@ -51,14 +55,19 @@ def test_readme_sections_and_docs():
         assert hasattr(rs, name), name
 
 
-def test_readme_python_example_runs(tmp_path, monkeypatch):
-    import matplotlib
-    matplotlib.use("Agg")
-    text = (ROOT / "README.md").read_text()
-    code = re.search(r"```python\n(.*?)```", text, re.S).group(1)
-    monkeypatch.chdir(tmp_path)
-    namespace = {}
-    exec(compile(code, "README.md", "exec"), namespace)
-    res = namespace["res"]
-    assert res.nodal_diameter == 1 and res.direction == "forward" and abs(res.u_bar - 3.855) < 1e-3
-    assert (tmp_path / "locus.png").exists()
+#: The README's Python example run as a script in its own folder, beside the other tests (tests/background.py)
+EXAMPLE_JOB = background.Job((sys.executable, str(ROOT / "tests" / "readme_example.py")), timeout=120,
+                             env={"MPLBACKEND": "Agg", "ROTOR_SS_PROGRESS": "0"}, script=True)
+
+
+def background_jobs(items):
+    wanted = any(item.originalname == "test_readme_python_example_runs" for item in items)
+    return {"README's Python example": EXAMPLE_JOB} if wanted else {}
+
+
+def test_readme_python_example_runs():
+    done = background.result("README's Python example", EXAMPLE_JOB)
+    assert done.process.returncode == 0, done.process.stderr[-3000:]
+    res = json.loads(done.process.stdout.strip().splitlines()[-1])
+    assert res["nodal_diameter"] == 1 and res["direction"] == "forward" and abs(res["u_bar"] - 3.855) < 1e-3
+    assert (done.folder / "locus.png").exists()
