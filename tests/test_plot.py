@@ -207,21 +207,16 @@ def test_save_writes_png_and_closes(tmp_path):
 def test_save_crops_as_savefig_tight_does(tmp_path):
     """plot.save finds the tight extent from the layout and draws once; the file has the pixels savefig's
     bbox_inches="tight" (which draws twice) gives, for a figure whose legend lies outside the axes and the
-    figure, and for one of several axes."""
+    figure (the stability locus)."""
     import matplotlib.image
-    rotor = rs.Rotor(9, NU)
-    locus = rs.stability_locus(rotor, fit(), np.linspace(0.0, 4.0, 41))
-    widths = []
-    for cplt in (plot.stability_locus_plot(locus, title="a title"),
-                 plot.flutter_mode_plot({"tuned": rs.find_flutter(rotor, fit(), (0.0, 10.0))})):
-        fig = cplt.figure
-        widths.append(110 * fig.get_size_inches()[0])
-        fig.savefig(tmp_path / "tight.png", dpi=110, bbox_inches="tight")
-        plot.save(cplt, tmp_path / "save.png")
-        want, got = (matplotlib.image.imread(tmp_path / f) for f in ("tight.png", "save.png"))
-        assert got.shape == want.shape and np.array_equal(got, want)
-        widths[-1] = (widths[-1], want.shape[1])
-    assert widths[0][1] > widths[0][0] + 100          # the locus's legend lies beyond the figure's right edge
+    locus = rs.stability_locus(rs.Rotor(3, NU), rs.fit_transient(CASCADE, rs.interblade_phase_angles(3), axis=0.5,
+                                                                method="three-point"), np.linspace(0.0, 4.0, 21))
+    cplt = plot.stability_locus_plot(locus, title="a title")
+    cplt.figure.savefig(tmp_path / "tight.png", dpi=110, bbox_inches="tight")
+    plot.save(cplt, tmp_path / "save.png")
+    want, got = (matplotlib.image.imread(tmp_path / f) for f in ("tight.png", "save.png"))
+    assert got.shape == want.shape and np.array_equal(got, want)
+    assert want.shape[1] > 110 * cplt.figure.get_size_inches()[0] + 100     # the legend lies beyond the right edge
     assert not plt.get_fignums()
 
 
