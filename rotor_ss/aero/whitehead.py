@@ -104,7 +104,19 @@ TWO_PI = 2.0 * np.pi
 K_TINY = 1e-12
 TAIL_RATE = 2.0       # slowest decay (per semichord) left to the numerical tail of the wake integral
 _BLOCK = 2 ** 20      # complex entries per temporary array (16 MB); k and the tail are taken in blocks
-_ROWS_LOCK = threading.Lock()   # guards the cascades' kept row-kernel values (dict updates from threads)
+_ROWS_LOCK = threading.Lock()   # guards the kept row-kernel values (dict updates from threads)
+_ROWS = {}                      # (d, beta, n) -> (r at zeta, r at run_nodes or None), oldest first
+_ROWS_KEPT = [0]                # their bytes
+_ROW_BYTES = 2 ** 26            # row-kernel values kept (all cascades), oldest dropped first (the newest always)
+
+
+def _read_only(a):
+    a.setflags(write=False)
+    return a
+
+
+def _nbytes(entry):
+    return 0 if entry is None else sum(a.nbytes for a in entry if a is not None)
 RUN_POINTS = 14       # Chebyshev points per panel of the running integral of the row kernel
 
 
@@ -363,7 +375,6 @@ class WhiteheadCascade:
         self._normal_gap = self._s * np.cos(xi)                 # distance of a neighbour from the chord line
         self._fixed = n_modes is not None
         self._cache = {}
-        self._rows = {}                                         # the row kernel on each grid, per beta
         # beyond ISOLATED_GAP_CHORD the neighbours' effect is below the solver's accuracy (class docstring)
         self._isolated = self._normal_gap / 2.0 >= self.ISOLATED_GAP_CHORD
         with np.errstate(over="ignore", divide="ignore"):
@@ -510,30 +521,25 @@ class WhiteheadCascade:
                 out[sel] = self._solve_block(grid, kern, k[sel], beta, r_zeta, r_nodes)
         return out
 
-    def __getstate__(self):
-        state = self.__dict__.copy()
-        state["_rows"] = {}                 # a pickled cascade (process pools) does not carry the kept row values
-        return state
-
-    _ROW_BYTES = 2 ** 25        # row-kernel values kept per cascade, oldest dropped first (the newest always)
-
     def _row_values(self, kern, grid, beta, nodes):
         """The row kernel r = k_beta - 1/zeta (independent of k) at ``grid.zeta`` and, if ``nodes``, at
-        ``grid.run_nodes`` (else None). Kept per (beta, grid): a flutter search solves the same few angles
-        at many k, and these values are the same computation each time."""
-        key = (beta, grid.n)
+        ``grid.run_nodes`` (else None), read-only. Kept per (geometry, beta, grid) for all cascades (module
+        cache): a flutter search solves the same few angles at many k, a command line or a map makes the
+        same cascade again, and these values are the same computation each time."""
+        key = (self._d, beta, grid.n)
         with _ROWS_LOCK:                                   # one cascade may serve several threads
-            hit = self._rows.pop(key, None)
+            hit = _ROWS.pop(key, None)
         if hit is None:
-            hit = [0.5 * (kern[0].regular(grid.zeta) + kern[1].regular(grid.zeta)), None]
+            hit = (_read_only(0.5 * (kern[0].regular(grid.zeta) + kern[1].regular(grid.zeta))), None)
         if nodes and hit[1] is None:
-            hit = [hit[0], 0.5 * (kern[0].regular(grid.run_nodes) + kern[1].regular(grid.run_nodes))]
+            hit = (hit[0], _read_only(0.5 * (kern[0].regular(grid.run_nodes) + kern[1].regular(grid.run_nodes))))
         with _ROWS_LOCK:
-            self._rows[key] = hit
-            while len(self._rows) > 1 and sum(a.nbytes for v in self._rows.values() for a in v
-                                              if a is not None) > self._ROW_BYTES:
-                self._rows.pop(next(iter(self._rows)))
-        return hit[0], hit[1]
+            old = _ROWS.pop(key, None)                     # another thread may have made it meanwhile
+            _ROWS_KEPT[0] += _nbytes(hit) - _nbytes(old)
+            _ROWS[key] = hit                               # most recent last
+            while len(_ROWS) > 1 and _ROWS_KEPT[0] > _ROW_BYTES:
+                _ROWS_KEPT[0] -= _nbytes(_ROWS.pop(next(iter(_ROWS))))
+        return hit
 
     def _wake_tail(self, kern, k):
         """T(k) = int_{-inf}^{-2} e^{ikv} r(v) dv of the row kernel r, for k > 0 (1-d array).
