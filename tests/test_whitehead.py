@@ -348,16 +348,22 @@ def test_one_cascade_shared_by_threads_gives_the_serial_coefficients():
 
 
 def test_the_blade_matrix_kept_for_all_cascades_changes_no_coefficient():
-    """The blade's own collocation matrix depends on k and the resolution only, so it is kept across phase
-    angles and cascades (module cache, read-only): a solve with the cache emptied first gives bit for bit
-    what a solve that found another geometry's matrices there gives."""
+    """The blade's own collocation matrix depends on k and the resolution only, and the row kernel's values on
+    the geometry, beta and the resolution, so both are kept across cascades (module caches, read-only): a solve
+    with the caches emptied first gives bit for bit what a solve that found another geometry's matrices, or
+    another cascade object's row values, there gives."""
     from rotor_ss.aero import whitehead
     k = np.linspace(0.0, 1.0, 9)
     betas = np.deg2rad([0.0, 40.0, -120.0])
-    rs.WhiteheadCascade(2.0, -20.0).coefficients(k[:, None], betas[None])          # fills the cache
+    rs.WhiteheadCascade(2.0, -20.0).coefficients(k[:, None], betas[None])          # fills the blade cache
+    rs.WhiteheadCascade(0.7, 50.0).coefficients(0.3, betas[None])                   # and the row values
     warm = rs.WhiteheadCascade(0.7, 50.0).coefficients(k[:, None], betas[None], axis=0.4)
     whitehead._BLADE.clear()
     whitehead._BLADE_KEPT[0] = 0
+    whitehead._ROWS.clear()
+    whitehead._ROWS_KEPT[0] = 0
     cold = rs.WhiteheadCascade(0.7, 50.0).coefficients(k[:, None], betas[None], axis=0.4)
     assert np.array_equal(warm, cold)
     assert whitehead._BLADE and not any(a.flags.writeable for blade in whitehead._BLADE.values() for a in blade)
+    assert whitehead._ROWS and not any(a.flags.writeable for row in whitehead._ROWS.values() for a in row
+                                       if a is not None)
