@@ -104,6 +104,7 @@ TWO_PI = 2.0 * np.pi
 K_TINY = 1e-12
 TAIL_RATE = 2.0       # slowest decay (per semichord) left to the numerical tail of the wake integral
 _BLOCK = 2 ** 20      # complex entries per temporary array (16 MB); k and the tail are taken in blocks
+RUN_POINTS = 14       # Chebyshev points per panel of the running integral of the row kernel
 _ROWS_LOCK = threading.Lock()   # guards the kept row-kernel values (dict updates from threads)
 _ROWS = {}                      # (d, beta, n) -> (r at zeta, r at run_nodes or None), oldest first
 _ROWS_KEPT = [0]                # their bytes
@@ -117,7 +118,6 @@ def _read_only(a):
 
 def _nbytes(entry):
     return 0 if entry is None else sum(a.nbytes for a in entry if a is not None)
-RUN_POINTS = 14       # Chebyshev points per panel of the running integral of the row kernel
 
 
 @functools.lru_cache(maxsize=4096)
