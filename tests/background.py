@@ -9,8 +9,10 @@ was imported some other way) runs when asked for. Each job gets its own empty fo
 directory, removed when the session ends.
 
 Scripts that need no interpreter of their own (``Job(..., script=True)``: the labs, the example, the
-benchmarks' quick modes) run one after another in one shared interpreter (tests/run_scripts.py), each as
-``python script`` would run it: a fresh interpreter costs about 3 s of imports, most of a quick run.
+benchmarks' quick modes, the report and other rotor-ss commands) run one after another in one shared
+interpreter (tests/run_scripts.py), each as ``python script`` would run it: a fresh interpreter costs about
+3 s of imports, most of a quick run. What must start fresh (the README's demo as the README runs it, the
+import checks, the signalled reports) keeps a process of its own.
 """
 
 import dataclasses
