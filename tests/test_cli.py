@@ -137,7 +137,12 @@ BACKGROUND_RUNS = {
     "test_demo_mach_tuned_and_mistuned_by_both_routes": [
         ("demo", "--mach", "0.5", "--blades", "3", "--no-figures", "--u-min", "2", "--u-max", "8", "--json")],
     "test_flutter_exact_divergence_tells_one_story": [("flutter", "--stagger", "0", "--exact")],
+    "test_figure_path_written_is_the_path_printed": [
+        ("impulse", "--points", "200", "--tau-max", "50", "--figure", "{folder}/adir"),
+        ("impulse", "--points", "200", "--tau-max", "50", "--figure", "{folder}/b.svg", "--json"),
+        ("impulse", "--figure", "{folder}")],
 }
+FIGURE_RUNS = BACKGROUND_RUNS["test_figure_path_written_is_the_path_printed"]
 
 
 def _cli_job(argv):
@@ -506,16 +511,16 @@ def test_config_check_refuses_absurd_sizes(capsys, tmp_path):
     assert status == 2 and f"{path}:2: key 'rotor.blades' must be <= 10000" in _one_error_line(err, "config")
 
 
-def test_figure_path_written_is_the_path_printed(capsys, tmp_path):
+def test_figure_path_written_is_the_path_printed():
     """`--figure adir` wrote adir.png but said adir: the printed (and --json) path is the file written."""
-    target = tmp_path / "adir"
-    status, out, err = run(capsys, "impulse", "--points", "200", "--tau-max", "50", "--figure", str(target))
+    status, out, err, folder = background_run(*FIGURE_RUNS[0])
     assert status == 0, err
-    assert f"figure written to {target}.png" in out
-    assert (tmp_path / "adir.png").read_bytes()[:4] == b"\x89PNG" and not target.exists()
-    d = run_json(capsys, "impulse", "--points", "200", "--tau-max", "50", "--figure", str(tmp_path / "b.svg"))
-    assert d["figure"] == str(tmp_path / "b.svg") and (tmp_path / "b.svg").exists()
-    status, out, err = run(capsys, "impulse", "--figure", str(tmp_path))            # a directory
+    assert f"figure written to {folder / 'adir'}.png" in out
+    assert (folder / "adir.png").read_bytes()[:4] == b"\x89PNG" and not (folder / "adir").exists()
+    d = background_json(*FIGURE_RUNS[1])
+    folder = background_run(*FIGURE_RUNS[1])[3]
+    assert d["figure"] == str(folder / "b.svg") and (folder / "b.svg").exists()
+    status, out, err, _ = background_run(*FIGURE_RUNS[2])                        # a directory
     assert status == 2 and "is a directory" in _one_error_line(err, "impulse")
 
 
