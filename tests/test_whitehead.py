@@ -359,9 +359,7 @@ def test_the_blade_matrix_kept_for_all_cascades_changes_no_coefficient():
     rs.WhiteheadCascade(0.7, 50.0).coefficients(0.3, betas[None])                   # and the row values
     warm = rs.WhiteheadCascade(0.7, 50.0).coefficients(k[:, None], betas[None], axis=0.4)
     whitehead._BLADE.clear()
-    whitehead._BLADE_KEPT[0] = 0
     whitehead._ROWS.clear()
-    whitehead._ROWS_KEPT[0] = 0
     cold = rs.WhiteheadCascade(0.7, 50.0).coefficients(k[:, None], betas[None], axis=0.4)
     assert np.array_equal(warm, cold)
     assert whitehead._BLADE and not any(a.flags.writeable for blade in whitehead._BLADE.values() for a in blade)

@@ -105,19 +105,62 @@ K_TINY = 1e-12
 TAIL_RATE = 2.0       # slowest decay (per semichord) left to the numerical tail of the wake integral
 _BLOCK = 2 ** 20      # complex entries per temporary array (16 MB); k and the tail are taken in blocks
 RUN_POINTS = 14       # Chebyshev points per panel of the running integral of the row kernel
-_ROWS_LOCK = threading.Lock()   # guards the kept row-kernel values (dict updates from threads)
-_ROWS = {}                      # (d, beta, n) -> (r at zeta, r at run_nodes or None), oldest first
-_ROWS_KEPT = [0]                # their bytes
-_ROW_BYTES = 2 ** 26            # row-kernel values kept (all cascades), oldest dropped first (the newest always)
-
-
-def _read_only(a):
-    a.setflags(write=False)
-    return a
 
 
 def _nbytes(entry):
-    return 0 if entry is None else sum(a.nbytes for a in entry if a is not None)
+    """Bytes of a kept entry: a tuple of arrays (or None in it), or an object with ``nbytes``."""
+    if hasattr(entry, "nbytes"):
+        return entry.nbytes
+    return sum(a.nbytes for a in entry if a is not None)
+
+
+class _Kept:
+    """Values kept for all cascades under a byte budget, the least recently used dropped first (the newest is
+    always kept), safe to share between threads. A value is a tuple of arrays, made read-only when put, or an
+    object with ``nbytes`` (a grid); the byte count is kept running (a sum over thousands of entries per put
+    was slow)."""
+
+    def __init__(self, max_bytes):
+        self.max_bytes = max_bytes
+        self._items = {}                                   # most recent last
+        self._bytes = 0
+        self._lock = threading.Lock()
+
+    def get(self, key):
+        with self._lock:
+            hit = self._items.pop(key, None)
+            if hit is not None:
+                self._items[key] = hit
+            return hit
+
+    def put(self, key, value):
+        if isinstance(value, tuple):
+            for a in value:
+                if a is not None:
+                    a.setflags(write=False)
+        with self._lock:
+            old = self._items.pop(key, None)               # another thread may have made it meanwhile
+            self._bytes += _nbytes(value) - (0 if old is None else _nbytes(old))
+            self._items[key] = value
+            while len(self._items) > 1 and self._bytes > self.max_bytes:
+                self._bytes -= _nbytes(self._items.pop(next(iter(self._items))))
+        return value
+
+    def values(self):
+        with self._lock:
+            return list(self._items.values())
+
+    def clear(self):
+        with self._lock:
+            self._items.clear()
+            self._bytes = 0
+
+    def __len__(self):
+        return len(self._items)
+
+
+#: the row kernel's values, (d, beta, n) -> (r at zeta, r at run_nodes or None)
+_ROWS = _Kept(2 ** 26)
 
 
 @functools.lru_cache(maxsize=4096)
@@ -273,19 +316,13 @@ class _Grid(GlauertCollocation):
         return out.reshape(nk, *self.zeta.shape)
 
 
-_GRIDS = {}
-_GRID_BYTES = 2 ** 28   # grids kept, oldest dropped first (one of 512 modes holds ~120 MB; the newest is always kept)
+_GRIDS = _Kept(2 ** 28)   # grids kept (one of 512 modes holds ~120 MB)
 
 
 def _grid(n):
-    """The :class:`_Grid` of ``n`` Glauert modes, from a cache bounded by ``_GRID_BYTES``."""
-    grid = _GRIDS.pop(n, None)
-    if grid is None:
-        grid = _Grid(n)
-    _GRIDS[n] = grid                                  # most recent last
-    while len(_GRIDS) > 1 and sum(g.nbytes for g in _GRIDS.values()) > _GRID_BYTES:
-        _GRIDS.pop(next(iter(_GRIDS)))
-    return grid
+    """The :class:`_Grid` of ``n`` Glauert modes, from a cache bounded to 256 MB."""
+    grid = _GRIDS.get(n)
+    return _GRIDS.put(n, _Grid(n)) if grid is None else grid
 
 
 class WhiteheadCascade:
@@ -527,18 +564,11 @@ class WhiteheadCascade:
         cache): a flutter search solves the same few angles at many k, a command line or a map makes the
         same cascade again, and these values are the same computation each time."""
         key = (self._d, beta, grid.n)
-        with _ROWS_LOCK:                                   # one cascade may serve several threads
-            hit = _ROWS.pop(key, None)
+        hit = _ROWS.get(key)
         if hit is None:
-            hit = (_read_only(0.5 * (kern[0].regular(grid.zeta) + kern[1].regular(grid.zeta))), None)
+            hit = _ROWS.put(key, (0.5 * (kern[0].regular(grid.zeta) + kern[1].regular(grid.zeta)), None))
         if nodes and hit[1] is None:
-            hit = (hit[0], _read_only(0.5 * (kern[0].regular(grid.run_nodes) + kern[1].regular(grid.run_nodes))))
-        with _ROWS_LOCK:
-            old = _ROWS.pop(key, None)                     # another thread may have made it meanwhile
-            _ROWS_KEPT[0] += _nbytes(hit) - _nbytes(old)
-            _ROWS[key] = hit                               # most recent last
-            while len(_ROWS) > 1 and _ROWS_KEPT[0] > _ROW_BYTES:
-                _ROWS_KEPT[0] -= _nbytes(_ROWS.pop(next(iter(_ROWS))))
+            hit = _ROWS.put(key, (hit[0], 0.5 * (kern[0].regular(grid.run_nodes) + kern[1].regular(grid.run_nodes))))
         return hit
 
     def _wake_tail(self, kern, k):
@@ -735,10 +765,7 @@ class WhiteheadCascade:
         return transfer_gust_axis(out, eta, 0.0)
 
 
-_BLADE_BYTES = 2 ** 26     # the blade's own matrices and phase factors kept (all cascades), oldest dropped first
-_BLADE = {}
-_BLADE_KEPT = [0]          # their bytes, kept count of (a sum over thousands of single-k entries per insert was slow)
-_BLADE_LOCK = threading.Lock()
+_BLADE = _Kept(2 ** 26)    # the blade's own matrices and phase factors (all cascades)
 
 
 class _Blade(typing.NamedTuple):
@@ -747,10 +774,6 @@ class _Blade(typing.NamedTuple):
     matrix: np.ndarray      # (nk, n, n) the blade's own part of the collocation matrix
     e_zeta: np.ndarray      # (nk+, n, q) e^{-ik(x - t)} at grid.zeta
     e_run: np.ndarray       # (nk+, len(grid.run_nodes)) e^{ikv} at grid.run_nodes
-
-    @property
-    def nbytes(self):
-        return sum(a.nbytes for a in self)
 
 
 def _blade_matrix(grid, k):
@@ -762,11 +785,9 @@ def _blade_matrix(grid, k):
     with it the phase factors of the other blades' kernel, which depend on k and the grid alone as well.
     """
     key = (grid.n, k.tobytes())
-    with _BLADE_LOCK:
-        hit = _BLADE.pop(key, None)
-        if hit is not None:
-            _BLADE[key] = hit                                         # most recent last
-            return hit
+    hit = _BLADE.get(key)
+    if hit is not None:
+        return hit
     n, nk, basis = grid.n, k.size, grid.basis_q
     mat = np.broadcast_to(grid.iso.astype(complex), (nk, n, n)).copy()
     pos = k > K_TINY
@@ -781,16 +802,7 @@ def _blade_matrix(grid, k):
         si, ci = special.sici(kp * grid.abs_zeta[None])
         bker = -1j * kp * e_zeta * (ci - grid.log_abs_zeta[None] + 1j * (0.5 * np.pi + grid.sign_zeta[None] * si))
         mat[pos] -= (grid.wq / TWO_PI) * _stacked_times_real(bker, basis)
-    blade = _Blade(mat, e_zeta, e_run)
-    for a in blade:
-        a.setflags(write=False)
-    with _BLADE_LOCK:
-        old = _BLADE.pop(key, None)              # another thread may have made it meanwhile
-        _BLADE_KEPT[0] += blade.nbytes - (0 if old is None else old.nbytes)
-        _BLADE[key] = blade
-        while len(_BLADE) > 1 and _BLADE_KEPT[0] > _BLADE_BYTES:
-            _BLADE_KEPT[0] -= _BLADE.pop(next(iter(_BLADE))).nbytes
-    return blade
+    return _BLADE.put(key, _Blade(mat, e_zeta, e_run))
 
 
 def _isolated_loads(k):
