@@ -44,8 +44,8 @@ from .gust_transient import *  # noqa: F401,F403
 __version__ = "0.1.0"
 
 __all__ = (["AcousticResonanceWarning", "ConvergenceWarning", "FitRangeWarning", "QuasiSteadyWarning",
-            "RotorSSWarning", "UnitWarning", "WorkLimitError", "work_limits", "TransientAero", "fit_transient", "fit_transient_many",
-            "transient_from_rational_theodorsen", "JONES_THEODORSEN", "THESIS_THEODORSEN"]
+            "RotorSSWarning", "UnitWarning", "WorkLimitError", "work_limits", "TransientAero", "fit_transient",
+            "fit_transient_many", "transient_from_rational_theodorsen", "JONES_THEODORSEN", "THESIS_THEODORSEN"]
            + list(_aero_all) + multiblade.__all__ + rotor.__all__ + model.__all__ + flutter.__all__
            + response.__all__ + travelingwave.__all__ + mistuning.__all__ + influence.__all__ + disk.__all__
            + resonance.__all__ + compressible.__all__ + maps.__all__ + wake.__all__ + gust_transient.__all__)

@@ -370,10 +370,7 @@ def _batched_fits(models, spec, rest):
     if spec.route != "state-space" or spec.fit_options.get("method", "least-squares") != "least-squares":
         return fits, said
     options = {n: v for n, v in spec.fit_options.items() if n != "method"}
-    if spec.fit_axis is not None:
-        axes = [spec.fit_axis]
-    else:
-        axes = list(dict.fromkeys(values.get("elastic_axis", spec.fixed.get("elastic_axis")) for values in rest))
+    axes = [spec.fit_axis] if spec.fit_axis is not None else list(dict.fromkeys(_rest_axes(spec, rest)))
     beta = interblade_phase_angles(spec.rotor.n_blades)
     for eta in axes:
         for s in range(0, len(models), _FIT_BATCH):
@@ -386,13 +383,16 @@ def _batched_fits(models, spec, rest):
     return fits, said
 
 
+def _rest_axes(spec, rest):
+    """The elastic axis of each structural point of the grid (its own, else the fixed one)."""
+    return [values.get("elastic_axis", spec.fixed.get("elastic_axis")) for values in rest]
+
+
 def _one_geometry(shared, spec, rest, out, i, fits):
     beta = interblade_phase_angles(spec.rotor.n_blades)
-    etas, rotors = [], []
-    for values in rest:
-        eta = values.get("elastic_axis", spec.fixed.get("elastic_axis"))
-        etas.append(eta)
-        rotors.append(dataclasses.replace(_structure_variant(spec.rotor, {**spec.fixed, **values}), elastic_axis=eta))
+    etas = _rest_axes(spec, rest)
+    rotors = [dataclasses.replace(_structure_variant(spec.rotor, {**spec.fixed, **values}), elastic_axis=eta)
+              for values, eta in zip(rest, etas)]
     results = [None] * len(rest)
     if spec.route == "state-space":
         reference = None

@@ -783,7 +783,6 @@ def fit_transient_many(aeros, beta, axis=0.0, **options):
     return tuple(out)
 
 
-
 def _with_resonances(aero, fit):
     """The fit with ``info["resonances"]``: the acoustic resonances of the fitted standing-wave pairs inside
     its k range where its error exceeds 1e-3, each named in an AcousticResonanceWarning
