@@ -703,3 +703,16 @@ def test_fit_transient_many_is_fit_transient_of_each_model_bit_for_bit(cascade45
         rs.fit_transient_many(cascade45, N9)
     with pytest.raises(TypeError, match="does not take k_points"):
         rs.fit_transient_many([cascade45], N9, k_points=(0, 0.1, 1.0))
+    # bad input is refused before any work, naming the parameter (or warned, for a unit)
+    for kwargs, error, match in (({"beta": [np.nan]}, ValueError, "^beta must be finite"),
+                                 ({"axis": -5.0}, ValueError, "^axis must be"),
+                                 ({"lags": 10 ** 9}, ValueError, "^lags must be"),
+                                 ({"k": [0.0, np.nan, 1.0]}, ValueError, "^k must be finite")):
+        with pytest.raises(error, match=match):
+            rs.fit_transient_many([cascade45], **{"beta": N9, **kwargs})
+    with pytest.raises(TypeError, match="^aero must be an aerodynamic model"):
+        rs.fit_transient_many(["whitehead"], N9)
+    with pytest.raises(rs.WorkLimitError, match="more than 10000"):
+        rs.fit_transient_many([cascade45] * 10001, N9)
+    with pytest.warns(rs.UnitWarning, match="beta .* looks like degrees"):
+        rs.fit_transient_many([cascade45], np.arange(0.0, 360.0, 40.0), lags=1, n_k=11)
