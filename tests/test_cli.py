@@ -52,8 +52,8 @@ def tuned_flutter_json(capsys):
 CONSOLE_SCRIPT = pathlib.Path(sys.executable).with_name("rotor-ss")
 #: `rotor-ss demo` as the README runs it: the installed entry point (or, without one, the same main()), in a
 #: fresh interpreter and a folder of its own
-DEMO_JOB = background.Job(((str(CONSOLE_SCRIPT),) if CONSOLE_SCRIPT.exists() else
-                           (sys.executable, "-c", "import sys; from rotor_ss.app.cli import main; sys.exit(main())"))
+CLI_MAIN = ROOT / "tests" / "cli_main.py"
+DEMO_JOB = background.Job(((str(CONSOLE_SCRIPT),) if CONSOLE_SCRIPT.exists() else (sys.executable, str(CLI_MAIN)))
                           + ("demo", "--out", "{folder}/out"), timeout=180)
 
 
@@ -147,7 +147,7 @@ FIGURE_RUNS = BACKGROUND_RUNS["test_figure_path_written_is_the_path_printed"]
 
 
 def _cli_job(argv):
-    return background.Job((sys.executable, str(ROOT / "tests" / "cli_main.py"), *argv),
+    return background.Job((sys.executable, str(CLI_MAIN), *argv),
                           env={"ROTOR_SS_PROGRESS": "0"}, timeout=300, script=True)
 
 

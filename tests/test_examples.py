@@ -1,6 +1,7 @@
-"""The teaching labs (examples/lab_*.py, jupytext percent scripts) run without errors, each in under ~30 s, with
-the Agg backend and a temporary output directory, and write their figures; they explain the physics in
-markdown cells with equation references and pose exercises."""
+"""The teaching labs (examples/lab_*.py, jupytext percent scripts) run without errors with the Agg backend and a
+temporary output directory (their cost is listed by `pytest -v`; speed is judged in benchmarks/, not here), print
+the physics they teach and write their figures; they explain the physics in markdown cells with equation
+references and pose exercises."""
 
 import pathlib
 import re
