@@ -29,12 +29,15 @@ speedup_structural_map=... seconds_loop=... seconds_batched=... seconds_two_work
 Run: ``.venv/bin/python benchmarks/map.py`` (about 7 minutes on this project's 2-core machine: map A's loop and
 map are 400 cascade solutions and fits each) or ``--quick`` (seconds: 2 x 2 maps with the cheap three-point fit).
 
-Measured (quiet 2-core machine): loop 152.8 s, map 103.5 s, two workers 48.6 s: ``speedup_batched=1.48
-worker_scaling=2.13 max_rel_diff=6e-14 speedup_axis_map=4.42 speedup_structural_map=7.68``. The goal of 5 for
-map A is out of reach by construction: a loop point costs 0.38 s, of which its own cascade solution (Whitehead,
-41 k x 9 angles) is 0.17 s, and that solution is the same work in the map: no two geometries share it. What
-can be shared is (the blade's own matrix, the batched fit, the block eigenvalues), and the map's point costs
-0.26 s.
+Measured on this project's 2-core machine, whose speed varies by up to 2x from minute to minute: loop 152.8 s,
+map 103.5 s, two workers 48.6 s (``speedup_batched=1.48 worker_scaling=2.13 max_rel_diff=6e-14
+speedup_axis_map=4.42 speedup_structural_map=7.68``); after the Whitehead solver kept its phase factors with
+the blade matrix (about twice as fast per call), loop 134.9 s, map 92.5 s, two workers 37.3 s
+(``speedup_batched=1.46 worker_scaling=2.48 max_rel_diff=9.8e-14 speedup_axis_map=4.25
+speedup_structural_map=7.23``; the tests ran beside the loop's first minute). The goal of 5 for map A is out
+of reach by construction: each point is a new cascade whose solution and sampling are the same work in the
+loop and in the map (no two geometries share them); what can be shared is (the blade's own matrix and phase
+factors, the batched fit, the block eigenvalues).
 """
 
 import os
