@@ -30,6 +30,7 @@ import warnings  # noqa: E402
 import numpy as np  # noqa: E402
 
 import rotor_ss as rs  # noqa: E402
+from rotor_ss.aero import whitehead  # noqa: E402
 from _timing import best_of  # noqa: E402
 
 
@@ -37,7 +38,12 @@ def main(quick=False):
     cas = rs.WhiteheadCascade(gap_chord=1.0, stagger_deg=45.0)
     k = np.linspace(0.0, 1.5, 16 if quick else 64)
     beta = 2 * np.pi * np.arange(4 if quick else 10) / (4 if quick else 10)
-    t_batch, table = best_of(lambda: cas.coefficients(k[:, None], beta[None, :], axis=0.5))
+
+    def batch():
+        whitehead._SOLVES.clear()          # time the solve, not the kept answer (grids and blade matrices stay warm)
+        return cas.coefficients(k[:, None], beta[None, :], axis=0.5)
+
+    t_batch, table = best_of(batch)
     sub_k = k[::8]
     t_loop, loop = best_of(lambda: np.array([[cas.coefficients(kv, bv, axis=0.5) for bv in beta]
                                              for kv in sub_k]), repeat=1)

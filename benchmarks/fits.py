@@ -2,7 +2,8 @@
 
 Prints the largest absolute error (over the four types, A+ and A-, on the 41-point grid of
 0 <= k <= 1) of the thesis's three-point fit (Appendix A) and of least-squares fits with 1..6
-lags, the time each fit takes, and the ratio three-point / best least-squares fit with at most
+lags, the time each fit takes (the cascade is solved once beforehand and its solution kept, so this
+is the fit's own work), and the ratio three-point / best least-squares fit with at most
 three lags. Ends with one line ``RESULT name=value ...``.
 
 Run: ``.venv/bin/python benchmarks/fits.py`` (``--quick``: 1-3 lags, 3 angles, a 21-point grid, a few seconds,
@@ -22,7 +23,7 @@ def main(quick=False):
     beta = 2 * np.pi * np.arange(5 if not quick else 3) / 9
     grid = np.linspace(0.0, 1.0, 21 if quick else 41)
     max_lags = 3 if quick else 6
-    cascade.coefficients(grid[None, :], np.r_[beta, -beta][:, None], axis=0.5)   # warm-up (imports, caches)
+    cascade.coefficients(grid[None, :], np.r_[beta, -beta][:, None], axis=0.5)   # solved once; the fits reuse it
     results = {}
     for b2_from in ("A13", "A7"):
         t0 = time.perf_counter()

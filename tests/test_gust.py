@@ -115,7 +115,10 @@ def test_gust_converges_by_doubling_the_resolution(gap_chord, stagger):
 
 
 def test_gust_and_motion_share_one_solve(monkeypatch):
-    """coefficients and gust_coefficients of the same (k, beta) share the factorization: one solve per beta."""
+    """coefficients and gust_coefficients of the same (k, beta) share the factorization: one solve per beta,
+    kept: a repeated call of either method solves nothing again, and its results are new arrays."""
+    from rotor_ss.aero import whitehead
+    whitehead.clear_caches()
     cas = rs.WhiteheadCascade(1.0, 30.0)
     calls = []
     solve = cas._solve_beta
@@ -128,9 +131,9 @@ def test_gust_and_motion_share_one_solve(monkeypatch):
     A[...] = 0.0                                  # the results are copies: the kept solve is not shared state
     A = cas.coefficients(k, beta)
     G = cas.gust_coefficients(k, beta, axis=0.5)
-    assert len(calls) == 4                        # a repeated call of one method solves again (honest timings)
-    assert np.abs(A).max() > 0 and np.abs(G).min() > 0 and len(calls) == 4
-    assert np.allclose(G, rs.WhiteheadCascade(1.0, 30.0).gust_coefficients(k, beta, axis=0.5), atol=1e-14)
+    assert np.abs(A).max() > 0 and np.abs(G).min() > 0 and len(calls) == 2
+    whitehead.clear_caches()
+    assert np.array_equal(G, rs.WhiteheadCascade(1.0, 30.0).gust_coefficients(k, beta, axis=0.5))
 
 
 @settings(max_examples=15, deadline=None)

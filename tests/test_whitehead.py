@@ -334,17 +334,20 @@ def test_any_input_ends_in_a_finite_answer_or_a_named_error(gap_chord, stagger, 
 
 
 def test_one_cascade_shared_by_threads_gives_the_serial_coefficients():
-    """The cascade keeps its row-kernel values per phase angle (a cache); threads that share one cascade (a
-    thread-pool executor) get exactly the coefficients of a fresh cascade solved serially."""
+    """The cascade keeps its row-kernel values and solutions (module caches); threads that share one cascade (a
+    thread-pool executor) get exactly the coefficients of a fresh cascade solved serially from empty caches."""
     from concurrent.futures import ThreadPoolExecutor
+    from rotor_ss.aero import whitehead
     k = np.linspace(0.05, 1.0, 12)
     betas = np.deg2rad(np.arange(-160.0, 180.0, 40.0))
+    whitehead.clear_caches()
     shared = rs.WhiteheadCascade(0.8, 30.0)
     with ThreadPoolExecutor(4) as pool:
         got = list(pool.map(lambda b: shared.coefficients(k, b, axis=0.5), np.tile(betas, 3)))
+    whitehead.clear_caches()
     fresh = rs.WhiteheadCascade(0.8, 30.0)
-    want = [fresh.coefficients(k, b, axis=0.5) for b in np.tile(betas, 3)]
-    assert all(np.array_equal(g, w) for g, w in zip(got, want))
+    want = [fresh.coefficients(k, b, axis=0.5) for b in betas]
+    assert all(np.array_equal(g, want[i % betas.size]) for i, g in enumerate(got))
 
 
 def test_the_blade_matrix_kept_for_all_cascades_changes_no_coefficient():
@@ -358,10 +361,35 @@ def test_the_blade_matrix_kept_for_all_cascades_changes_no_coefficient():
     rs.WhiteheadCascade(2.0, -20.0).coefficients(k[:, None], betas[None])          # fills the blade cache
     rs.WhiteheadCascade(0.7, 50.0).coefficients(0.3, betas[None])                   # and the row values
     warm = rs.WhiteheadCascade(0.7, 50.0).coefficients(k[:, None], betas[None], axis=0.4)
-    whitehead._BLADE.clear()
-    whitehead._ROWS.clear()
+    whitehead.clear_caches()
     cold = rs.WhiteheadCascade(0.7, 50.0).coefficients(k[:, None], betas[None], axis=0.4)
     assert np.array_equal(warm, cold)
     assert whitehead._BLADE and not any(a.flags.writeable for blade in whitehead._BLADE.values() for a in blade)
     assert whitehead._ROWS and not any(a.flags.writeable for row in whitehead._ROWS.values() for a in row
                                        if a is not None)
+
+
+def test_a_repeated_question_is_answered_from_the_kept_solution():
+    """The solved loads are kept per (geometry, resolution, beta, k): a repeated call, or another cascade
+    of the same geometry, gets bit for bit the first answer as a new, writeable array (editing it changes
+    nothing kept), and no solve runs again; a different resolution (n_modes given), geometry or k is solved
+    anew. Both methods share the solve."""
+    from rotor_ss.aero import whitehead
+    whitehead.clear_caches()
+    k = np.array([0.2, 0.7])
+    beta = np.deg2rad(40.0)
+    first = rs.WhiteheadCascade(1.0, 45.0)
+    a = first.coefficients(k, beta, axis=0.5)
+    solves = len(whitehead._SOLVES)
+    a[...] = np.nan
+    again = rs.WhiteheadCascade(1.0, 45.0)
+    b = again.coefficients(k, beta, axis=0.5)
+    again.gust_coefficients(k, beta)
+    assert len(whitehead._SOLVES) == solves == 1 and b.flags.writeable and np.all(np.isfinite(b))
+    whitehead.clear_caches()
+    assert np.array_equal(b, rs.WhiteheadCascade(1.0, 45.0).coefficients(k, beta, axis=0.5))
+    fixed = rs.WhiteheadCascade(1.0, 45.0, n_modes=first.n_modes + 8).coefficients(k, beta, axis=0.5)
+    other = rs.WhiteheadCascade(1.0, 46.0).coefficients(k, beta, axis=0.5)
+    first.coefficients(k[:1], beta)
+    assert len(whitehead._SOLVES) == 4
+    assert not np.array_equal(fixed, b) and np.allclose(fixed, b, atol=1e-7) and not np.allclose(other, b, atol=1e-4)

@@ -161,6 +161,8 @@ class _Kept:
 
 #: the row kernel's values, (d, beta, n) -> (r at zeta, r at run_nodes or None)
 _ROWS = _Kept(2 ** 26)
+#: the solved loads, (cascade, beta, k) -> ((n_k, 2, 3),) (WhiteheadCascade._solved)
+_SOLVES = _Kept(2 ** 26)
 
 
 @functools.lru_cache(maxsize=4096)
@@ -411,7 +413,6 @@ class WhiteheadCascade:
             self._d = complex(self._s * np.sin(xi), self._s * np.cos(xi))   # blade j+1 relative to blade j
         self._normal_gap = self._s * np.cos(xi)                 # distance of a neighbour from the chord line
         self._fixed = n_modes is not None
-        self._cache = {}
         # beyond ISOLATED_GAP_CHORD the neighbours' effect is below the solver's accuracy (class docstring)
         self._isolated = self._normal_gap / 2.0 >= self.ISOLATED_GAP_CHORD
         with np.errstate(over="ignore", divide="ignore"):
@@ -644,26 +645,17 @@ class WhiteheadCascade:
         return out
 
     # ------------------------------------------------------------- loads
-    _CACHE_CALLS = 4            # the solves of the last few calls are kept for the other method
-    _CACHE_ENTRIES = 2 ** 18    # (at most ~25 MB each)
-
-    def _loads(self, k, beta, method):
+    def _loads(self, k, beta):
         """Lift and moment about the leading edge for plunge, pitch and gust: shape k.shape + (2, 3).
 
         ``k`` and ``beta`` are validated, broadcast float arrays. Every distinct beta (mod 2 pi) is one
-        batched solve over its distinct k. The solve is shared between ``coefficients`` and
-        ``gust_coefficients``: a call of one ``method`` reuses the solve of a recent call of the other with
-        the same k and beta (once; a repeated call of the same method solves again, so that timings stay
-        honest), and returns a copy.
+        batched solve over its distinct k (:meth:`_solved`), so ``coefficients`` and ``gust_coefficients``
+        share every solve.
         """
         shape = k.shape
         kf = k.ravel()
         bf = np.mod(beta.ravel(), TWO_PI)
         bf = np.where(np.isclose(bf, TWO_PI, rtol=0, atol=1e-13) | np.isclose(bf, 0, rtol=0, atol=1e-13), 0.0, bf)
-        key = (shape, kf.tobytes(), bf.tobytes())
-        hit = self._cache.pop(key, None)
-        if hit is not None and method not in hit[1]:
-            return hit[0].copy()                   # dropped now: its other method has had it
         self._check_work(np.unique(kf))
         if self._isolated:
             out = _isolated_loads(kf)
@@ -672,16 +664,23 @@ class WhiteheadCascade:
             for b in np.unique(bf):
                 sel = bf == b
                 ks, inv = np.unique(kf[sel], return_inverse=True)
-                out[sel] = self._solve_beta(ks, float(b))[inv]
+                out[sel] = self._solved(ks, float(b))[inv]
         if not np.all(np.isfinite(out)):
             raise ValueError(f"k up to {kf.max():g}: the coefficients overflow (they grow like k^2); k must be "
                              f"at most {min(self.k_limit, 1e150):.4g}")
-        out = out.reshape(shape + (2, 3))
-        if out.size <= self._CACHE_ENTRIES:
-            if len(self._cache) >= self._CACHE_CALLS:
-                self._cache.pop(next(iter(self._cache)))
-            self._cache[key] = (out.copy(), {method})
-        return out
+        return out.reshape(shape + (2, 3))
+
+    def _solved(self, k, beta):
+        """:meth:`_solve_beta`, kept (read-only) for every cascade of the same geometry and resolution
+        (module cache): a flutter search, the routes that check each other, a fit and its check, the
+        tuned and mistuned rotors of one study all ask for the same angles at the same k, and the answer
+        is the same computation each time. The key is the sorted k exactly: the wake tail is planned for
+        the largest k of the call, so a k solved beside other frequencies may differ in the last digits."""
+        key = (type(self), self._d, self.n_modes, self._fixed, self.MIN_MODES, beta, k.tobytes())
+        hit = _SOLVES.get(key)
+        if hit is None:
+            hit = _SOLVES.put(key, (self._solve_beta(k, beta),))
+        return hit[0]
 
     def coefficients(self, k, beta=0.0, axis=0.0):
         """Cascade coefficients [[A_A, A_B], [A_C, A_D]] about the axis eta.
@@ -709,7 +708,7 @@ class WhiteheadCascade:
             ``MAX_WORK`` (class docstring).
         """
         k, beta, eta = prepare_arguments(k, beta, axis)
-        out = self._loads(k, beta, "coefficients")[..., :2]
+        out = self._loads(k, beta)[..., :2]
         if eta != 0.0:
             out = transfer_axis(out, eta, 0.0)
         return out
@@ -761,7 +760,7 @@ class WhiteheadCascade:
             [G_L, G_M].
         """
         k, beta, eta = prepare_arguments(k, beta, axis)
-        out = self._loads(k, beta, "gust")[..., 2]
+        out = self._loads(k, beta)[..., 2]
         return transfer_gust_axis(out, eta, 0.0)
 
 
@@ -828,3 +827,14 @@ def _real_matmul(a, b):
     if np.iscomplexobj(b) and not np.iscomplexobj(a):
         return (a @ b.real) + 1j * (a @ b.imag)
     return a @ b
+
+
+def clear_caches():
+    """Empty the values kept for all cascades: grids, blade matrices, row-kernel values and solved loads.
+
+    They are kept so that a cascade, or another of the same geometry, answers a repeated question from
+    memory; clearing frees their memory and makes the next call solve from the start (a cold timing).
+    The answers do not change.
+    """
+    for kept in (_GRIDS, _BLADE, _ROWS, _SOLVES):
+        kept.clear()
