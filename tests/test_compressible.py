@@ -118,7 +118,7 @@ def _oracle(row, n_blades, fm, u_max=20.0):
         b = 2 * np.pi * r / n_blades
         im = lambda k: row.table.coefficients(k, b, axis=0.5)[1, 1].imag   # noqa: E731
         ks = np.linspace(0.05, 1.9, 200)
-        v = np.array([im(k) for k in ks])
+        v = row.table.coefficients(ks, b, axis=0.5)[:, 1, 1].imag
         for i in np.flatnonzero((v[:-1] < 0) & (v[1:] > 0) | (v[:-1] > 0) & (v[1:] < 0)):
             if not v[i] > 0:          # an onset: Im A_D > 0 (negative damping) on the low-k (high-speed) side
                 continue
