@@ -125,31 +125,36 @@ def real_array(name, value, *, minimum=None, strict=False, maximum=None,
     Booleans are refused (``True`` is not a number: it hides a mistaken argument), also inside
     a list such as ``[1.0, True]`` that numpy would turn into floats.
     """
-    arr = _numeric(name, value, "a real number or array of real numbers", "real numbers", "a real number or array")
-    if arr.dtype == object or not np.issubdtype(arr.dtype, np.number):
-        raise TypeError(f"{name} must be real-valued numbers; got {_show(value)} of type {arr.dtype}")
-    if np.iscomplexobj(arr):
-        if np.any(np.imag(arr) != 0):
-            raise ValueError(f"{name} must be real; got complex {_show(value)}")
-        arr = np.real(arr)
-    arr = arr.astype(float)
+    if type(value) is float or (type(value) is np.ndarray and value.dtype.kind in "fiu"):
+        arr = np.array(value, dtype=float)              # the common cases: no booleans, objects or complex here
+    else:
+        arr = _numeric(name, value, "a real number or array of real numbers", "real numbers",
+                       "a real number or array")
+        if arr.dtype == object or not np.issubdtype(arr.dtype, np.number):
+            raise TypeError(f"{name} must be real-valued numbers; got {_show(value)} of type {arr.dtype}")
+        if np.iscomplexobj(arr):
+            if np.any(np.imag(arr) != 0):
+                raise ValueError(f"{name} must be real; got complex {_show(value)}")
+            arr = np.real(arr)
+        arr = arr.astype(float)
     if ndim is not None:
         dims = (ndim,) if np.isscalar(ndim) else tuple(ndim)
         if arr.ndim not in dims:
             raise ValueError(
                 f"{name} must have {' or '.join(str(d) for d in dims)} dimension(s); "
                 f"got shape {arr.shape}")
-    what = allowed or _bounds_text(minimum, strict, maximum, finite)
-    if finite and not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite ({what}); got {_show(value)}")
+    if finite and not np.isfinite(arr).all():
+        raise ValueError(f"{name} must be finite ({allowed or _bounds_text(minimum, strict, maximum, finite)}); "
+                         f"got {_show(value)}")
     if minimum is not None:
-        bad = arr <= minimum if strict else arr < minimum
-        if np.any(bad):
-            raise ValueError(f"{name} must be {what}; got {_show(value)}")
+        if (arr <= minimum if strict else arr < minimum).any():
+            raise ValueError(f"{name} must be {allowed or _bounds_text(minimum, strict, maximum, finite)}; "
+                             f"got {_show(value)}")
         if minimum >= 0:
             arr = arr + 0.0             # -0.0 -> +0.0: numpy refuses a negative-signed scale (normal(0, -0.0))
-    if maximum is not None and np.any(arr > maximum):
-        raise ValueError(f"{name} must be {what}; got {_show(value)}")
+    if maximum is not None and (arr > maximum).any():
+        raise ValueError(f"{name} must be {allowed or _bounds_text(minimum, strict, maximum, finite)}; "
+                         f"got {_show(value)}")
     unit = unit or _unit_of_name(name)
     if unit is not None:
         check_unit(name, arr, unit)
