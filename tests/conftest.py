@@ -30,6 +30,28 @@ def pytest_collection_modifyitems(session, config, items):
     items.sort(key=_consumes_background)                 # stable: each group keeps its order
 
 
+def _no_deselection(config):
+    """Whether every collected test will run: no -k, -m, --deselect, --lf or --sw (which drop tests after
+    collection) and no --collect-only; not a pytest-xdist worker."""
+    o = config.option
+    return not (os.environ.get("PYTEST_XDIST_WORKER") or o.collectonly or o.keyword or o.markexpr
+                or getattr(o, "deselect", None) or getattr(o, "lf", False) or getattr(o, "stepwise", False)
+                or getattr(o, "stepwise_skip", False))
+
+
+def pytest_itemcollected(item):
+    """When every collected test will run, the background jobs of an item that need a fresh process of their
+    own (the README's demo, the import checks, the signalled reports) start as soon as it is collected: the
+    second core is idle while the rest of the suite is collected. The scripts that share an interpreter wait
+    for the whole collection (they run as one batch)."""
+    if not _no_deselection(item.config):
+        return
+    jobs = getattr(getattr(item, "module", None), "background_jobs", None)
+    for name, job in (jobs([item]) if jobs else {}).items():
+        if not job.script:
+            background.submit(name, job)
+
+
 def pytest_collection_finish(session):
     """Submit, in the order the tests will ask for them, the background jobs the selected tests need.
 
