@@ -368,6 +368,13 @@ class WhiteheadCascade:
     minute) is refused with a ValueError naming k, before any work is done;
     the class attributes may be raised by a user who means it.
 
+    *Kept solutions.* The solved loads of each phase angle and set of
+    frequencies are kept for all cascades of the same geometry and
+    resolution (module caches bounded in memory): asking again, from this
+    cascade or another equal one, returns the same numbers bit for bit
+    without solving. :func:`rotor_ss.aero.whitehead.clear_caches` empties
+    them.
+
     *Very wide rows.* The neighbours change the coefficients by about
     (pi/2) / (s/c) at k = 0 (the steady lattice interaction and, at beta = 0,
     the uniform far field of the in-phase row), by C(k) / (s/c)^2 once
