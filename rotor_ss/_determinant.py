@@ -20,7 +20,8 @@ V / (b omega_ref) = 1 / (k lam).
 A root lam = lam_R + i lam_I with lam_I > 0 is unstable: near lam = 1 the
 imaginary part is the shortfall of damping, lam_I ~ -(zeta_S + zeta_A)
 (report 001, eq. (48)). The scan sorts the roots of each case into continuous
-branches over a grid of k, follows every physical branch (lam_R > 0) and refines
+branches over a grid of k (as nu = k lam over ln k, which stay finite as k -> 0:
+docs/theory.md (K2)), follows every physical branch (lam_R > 0) and refines
 every sign change of its lam_I in k by a vectorized Illinois (regula falsi)
 iteration.
 
@@ -157,24 +158,34 @@ def _scan_flutter(aero, beta, k, M, C, K, *, grid=None, tol=1e-12):
     Mf, Cf, Kf = (x.reshape(cases, n, n) for x in (M, C, K))
     beta_of = np.tile(np.arange(n_beta), n_x)
 
-    def full(kq, case):
-        return quadratic_roots(Mf[case], Cf[case], Kf[case], aero(beta[beta_of[case]], kq))
+    # The kernel follows nu = k lam over x = ln k: lam grows like 1 / k as k -> 0 (the aerodynamic stiffness
+    # (2 / k^2) E dominates), nu tends to the wave's zero-frequency limit sqrt(eig(K^-1 2 E(0+))), so the
+    # branches stay sorted down the low-frequency tail; the growth rate Im nu, the validity Re nu > 0 and the
+    # speed u = 1 / Re nu are those of lam, and a tolerance on ln k is one relative to k.
+    def full(xq, case):
+        kq = np.exp(xq)
+        lam_q, q_q = quadratic_roots(Mf[case], Cf[case], Kf[case], aero(beta[beta_of[case]], kq))
+        return kq[:, None] * lam_q, q_q
 
-    def evaluate(kq, case):
-        return full(kq, case)[0]
+    def evaluate(xq, case):
+        return full(xq, case)[0]
 
-    def growth(v, kq):
+    def growth(v, xq):
         return v.imag
 
-    def valid(v, kq):
+    def valid(v, xq):
         return v.real > 0
 
-    def speed(v, kq):
+    def speed(v, xq):
         with np.errstate(divide="ignore", invalid="ignore"):
-            return 1.0 / (np.asarray(kq, dtype=float)[..., None] * v.real)
+            return 1.0 / v.real
 
-    scan = scan_crossings(k, lam.reshape(cases, k.size, 2 * n), evaluate, growth, valid=valid, speed=speed,
+    nu = (k[:, None] * lam).reshape(cases, k.size, 2 * n)
+    scan = scan_crossings(np.log(k), nu, evaluate, growth, valid=valid, speed=speed,
                           lowest_speed_at="last", xtol=tol, vectors=full)
+    scan["crossings"]["x"] = np.exp(scan["crossings"]["x"])
+    scan["crossings"]["value"] = scan["crossings"]["value"] / scan["crossings"]["x"]
+    scan["branches"] = scan["branches"] / k[:, None]
     cr = scan["crossings"]
     q_r = cr["extra"] if cr["case"].size else np.zeros((0, n), complex)       # the refined roots' null vectors
     # keep real roots only (not a jump between roots)

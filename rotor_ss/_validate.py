@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
+import math
 import numbers
 import sys
 import warnings
@@ -379,14 +380,40 @@ def aero_model(aero, name="aero"):
     return aero
 
 
-#: The reduced-frequency grid of the traveling-wave flutter scans when none is given.
+#: The reduced-frequency grid of the traveling-wave flutter scans when none is given (above the low-frequency tail).
 DEFAULT_K = np.geomspace(0.02, 3.0, 100)
 #: Most points of a scan grid (k, or n_scan speeds): the crossings are refined between grid points.
 MAX_GRID_POINTS = 100_000
+#: Every k scan reaches down to K_FLOOR on a sparse logarithmic tail below its grid (TAIL_PER_DECADE points per
+#: decade): a wave whose steady loads are out of phase with its motion (A(0+, beta) complex) can flutter at a
+#: frequency far below any grid a user has in mind, next to its zero-frequency limit (docs/theory.md (K2)).
+K_FLOOR = 1e-9
+TAIL_PER_DECADE = 3
 
 
-def k_grid(k, name="k", aero=None, beta=None):
-    """A 1-d grid of reduced frequencies > 0 with at least two points, returned sorted (None: DEFAULT_K).
+def low_frequency_tail(k_min, aero=None):
+    """The points of the low-frequency tail below ``k_min`` (sorted; empty when k_min <= K_FLOOR or when ``aero``
+    gives no finite coefficients at K_FLOOR, e.g. a table that starts above it: a RuntimeWarning says so)."""
+    if not k_min > K_FLOOR * 1.5:
+        return np.empty(0)
+    if aero is not None:
+        try:
+            with np.errstate(all="ignore"):
+                ok = np.all(np.isfinite(aero.coefficients(np.array([K_FLOOR]), 0.0)))
+        except (ValueError, ArithmeticError):
+            ok = False
+        if not ok:
+            warnings.warn(f"flutter below k = {k_min:.4g} not checked: {aero!r} gives no coefficients at "
+                          f"k = {K_FLOOR:g} (the scans follow every wave down to k -> 0, where a wave whose steady "
+                          "loads lag its motion can flutter)", RuntimeWarning, stacklevel=user_stacklevel())
+            return np.empty(0)
+    n = max(2, math.ceil(TAIL_PER_DECADE * math.log10(k_min / K_FLOOR)) + 1)
+    return np.geomspace(K_FLOOR, k_min, n)[:-1]
+
+
+def k_grid(k, name="k", aero=None, beta=None, tail=True):
+    """A 1-d grid of reduced frequencies > 0 with at least two points, returned sorted, and below its lowest point
+    (``tail``) the low-frequency tail down to K_FLOOR (:func:`low_frequency_tail`). None: DEFAULT_K.
 
     With ``aero`` and ``beta`` the default grid closes in on every acoustic resonance of the waves
     ``beta`` that the model reports (``aero.acoustic_resonances``; a compressible row): narrow bands of
@@ -396,19 +423,21 @@ def k_grid(k, name="k", aero=None, beta=None):
     if k is None:
         if aero is not None and beta is not None and getattr(aero, "acoustic_resonances", None) is not None:
             from .resonance import resonance_refined_grid
-            return resonance_refined_grid(aero, beta, (DEFAULT_K[0], DEFAULT_K[-1]), DEFAULT_K.size)
-        return DEFAULT_K.copy()
-    k = real_array(name, k, minimum=0.0, strict=True, ndim=1,
-                   allowed="a 1-d grid of finite reduced frequencies omega b / V > 0")
-    k = np.unique(k)
-    if k.size > MAX_GRID_POINTS:
-        raise WorkLimitError(f"{name} holds {k.size} reduced frequencies, more than {MAX_GRID_POINTS} (each is a "
-                             "coefficient evaluation and an eigenvalue problem per wave); the crossings are refined "
-                             "between grid points, so a grid of about 100 points is enough")
-    if k.size < 2:
-        raise ValueError(f"{name} must hold at least two distinct reduced frequencies to bracket a flutter "
-                         f"point; got {k!r}")
-    return k
+            k = resonance_refined_grid(aero, beta, (DEFAULT_K[0], DEFAULT_K[-1]), DEFAULT_K.size)
+        else:
+            k = DEFAULT_K.copy()
+    else:
+        k = real_array(name, k, minimum=0.0, strict=True, ndim=1,
+                       allowed="a 1-d grid of finite reduced frequencies omega b / V > 0")
+        k = np.unique(k)
+        if k.size > MAX_GRID_POINTS:
+            raise WorkLimitError(f"{name} holds {k.size} reduced frequencies, more than {MAX_GRID_POINTS} (each is "
+                                 "a coefficient evaluation and an eigenvalue problem per wave); the crossings are "
+                                 "refined between grid points, so a grid of about 100 points is enough")
+        if k.size < 2:
+            raise ValueError(f"{name} must hold at least two distinct reduced frequencies to bracket a flutter "
+                             f"point; got {k!r}")
+    return np.concatenate([low_frequency_tail(k[0], aero), k]) if tail else k
 
 
 def n_blades_of_wave_analysis(n_blades):

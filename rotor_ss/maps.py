@@ -762,7 +762,7 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
     n_scan = integer("n_scan", n_scan, minimum=3)
     xtol = positive_scalar("xtol", xtol)
     if k is not None:
-        k = k_grid(k)
+        k = k_grid(k, tail=False)             # each point's scan adds the low-frequency tail (its model known)
     max_geometries = integer("max_geometries", max_geometries, minimum=1)
     max_points = integer("max_points", max_points, minimum=1)
 

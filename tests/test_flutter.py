@@ -539,6 +539,55 @@ def test_a_wave_unstable_at_low_speed_hides_no_later_onset_every_route():
     assert ss.k <= fit_axis_075().k_range[1]
 
 
+def _torsion_onsets_per_wave(cascade, n_blades, nu, axis, k_lo=1e-7, k_hi=3.0):
+    """Oracle for tuned torsion blades without structural damping, wave by wave: the flutter onsets are the
+    zeros of Im A_D(k, beta) with negative damping (Im A_D > 0) on the low-k (high-speed) side, at
+    u_bar^2 (nu k^2 + 2 Re A_D) = nu (thesis (B4) and (B8)); brentq on a fine log grid. [(u_bar, beta_deg, k)]"""
+    from scipy.optimize import brentq
+    ks = np.geomspace(k_lo, k_hi, 300)
+    out = []
+    for r in range(n_blades):
+        b = 2 * np.pi * r / n_blades
+        im = cascade.coefficients(ks, b, axis=axis)[:, 1, 1].imag
+        for i in np.flatnonzero((im[:-1] > 0) & (im[1:] <= 0)):
+            k = brentq(lambda kk: cascade.coefficients(kk, b, axis=axis)[1, 1].imag, ks[i], ks[i + 1], xtol=1e-14,
+                       rtol=1e-13)
+            re = cascade.coefficients(k, b, axis=axis)[1, 1].real
+            if nu * k * k + 2 * re > 0:
+                out.append((np.sqrt(nu / (nu * k * k + 2 * re)), 360.0 * r / n_blades, k))
+    return sorted(out)
+
+
+@pytest.mark.parametrize("gap_chord,stagger,n_blades,nu,axis", [(5.0, 30.0, 6, 50.0, 0.3),
+                                                                 (1.82, 1.2, 11, 199.1, 0.708)])
+def test_low_frequency_flutter_far_below_the_default_grid_is_found(gap_chord, stagger, n_blades, nu, axis):
+    """A wrong flutter speed fixed: a forward wave whose steady moment lags its motion (Im A_D(0+, beta) > 0) flutters
+    at a reduced frequency below the default grid's lowest (0.02), next to its zero-frequency limit: k = 0.0143 at
+    s/c = 5, and k = 7.3e-4 at s/c = 1.82, stagger 1.2 deg. The scans stopped at k = 0.02 and reported the in-phase
+    wave's divergence, 3 % and 46 % too high. The exact routes (blade space and per wave) now follow every wave down
+    to k = 1e-9 and equal the wave-by-wave oracle (Im A_D = 0, thesis (B4), (B8)) to 1e-8; the StateSpace route,
+    which never had a grid, agrees to its fit's 0.5 %; so does the exact flutter map."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rs.UnitWarning)               # 1.2 deg is meant: it looks like radians
+        cas = rs.WhiteheadCascade(gap_chord, stagger)
+    rotor = rs.Rotor(n_blades, nu, elastic_axis=axis)
+    u_star, beta_star, k_star = _torsion_onsets_per_wave(cas, n_blades, nu, axis)[0]
+    assert k_star < 0.02
+    fd = rs.frequency_domain_flutter(rotor, cas)
+    tw = rs.traveling_wave_flutter(rotor, cas).critical
+    for res in (fd, tw):
+        assert res.kind == "flutter" and res.direction == "forward"
+        assert res.u_bar == pytest.approx(u_star, rel=1e-8) and res.k == pytest.approx(k_star, rel=1e-6)
+        assert res.interblade_phase_deg == pytest.approx(beta_star)
+    if n_blades == 6:
+        grid = {"gap_chord": [gap_chord], "stagger_deg": [stagger]}
+        assert rs.flutter_map(rotor, grid, route="exact", u_bar_range=(0.0, 30.0)).u_bar[0, 0] == pytest.approx(
+            u_star, rel=1e-8)
+        fit = rs.fit_transient(cas, rs.interblade_phase_angles(n_blades), axis=axis)
+        ss = rs.find_flutter(rotor, fit, (1.0, 30.0))
+        assert ss.u_bar == pytest.approx(u_star, rel=5e-3) and ss.interblade_phase_deg == pytest.approx(beta_star)
+
+
 @pytest.mark.parametrize("stagger,axis", [(45.0, 0.25), (30.0, 0.6), (60.0, 0.4)])
 def test_traveling_and_standing_wave_routes_agree_at_sampled_axes_and_staggers(stagger, axis):
     """Beyond the thesis's case (no document tabulates these): the exact per-wave determinant (report 001 /

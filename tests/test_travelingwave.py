@@ -197,8 +197,11 @@ def test_single_dof_flutter_solves_both_parts_of_eq_4(cascade45):
     assert sol.nodal_diameter[sol.critical_index] == 1 and sol.critical.nodal_diameter == 1
     assert sol.critical.direction == "forward" and sol.critical.method == "traveling-wave"
     fl = np.isfinite(sol.u_bar) & ~sol.divergence           # beta = 0 diverges (k = 0) far above, at 13.3
-    # three forward waves flutter within V/(omega b) <= 10 (beta = 160 deg follows at about 12.3)
-    assert list(np.round(np.rad2deg(sol.beta[fl]))) == [40.0, 80.0, 120.0]
+    # four forward waves flutter below it; the 160 deg wave at k = 0.081, below this grid's lowest k (the scan's
+    # low-frequency tail reaches it; the default grid, 0.02..3, gives the same point)
+    assert list(np.round(np.rad2deg(sol.beta[fl]))) == [40.0, 80.0, 120.0, 160.0]
+    default = rs.traveling_wave_flutter(THESIS_BLADE, cascade45)
+    assert sol.u_bar[4] == pytest.approx(default.u_bar[4], rel=1e-9) and sol.k[4] < 0.1
     m_a = to_dugundji(cascade45.coefficients(sol.k[fl], sol.beta[fl], axis=0.5), sol.k[fl])[3]
     assert np.allclose(m_a.imag, 0.0, atol=1e-9)
     lam = 1 / sol.frequency[fl]                               # omega_n / omega
