@@ -601,21 +601,23 @@ def _stable_result(res, u_lo, u_hi):
 def _line_state_space(rotor, aero, fm, u_lo, u_hi, limit, mach_max, n_scan, xtol, lags, ratio, margin,
                       n_k_fit):
     beta = _fit_angles(rotor)
-    gamma_ref = [float(np.mean(rotor.frequency_ratio))]
-    roots = [None]
+    gamma_0 = float(np.mean(rotor.frequency_ratio))
     fits = {}
 
     def growth(u):
-        """max Re p of the structural poles at (u, M(u)) with a fit around their frequency (C26)."""
+        """max Re p of the structural poles at (u, M(u)) with a fit around their frequency (C26).
+
+        A function of u alone (the window starts from the structural frequency at every u, whatever was
+        evaluated before): the root finder needs a continuous function, and a window carried over from the
+        previous point once put a jump at a scan point, where the crossing was then reported."""
         if u in fits:
             return fits[u][0]
         model = aero_at_mach(aero, u * fm)
-        k_c = gamma_ref[0] / u
+        k_c = gamma_0 / u
         for _ in range(3):
             try:
                 fit = fit_near(model, beta, k_c, axis=axis_of(rotor, model), lags=lags, ratio=ratio, margin=margin,
-                               n_k=n_k_fit,
-                               **({} if roots[0] is None else {"g_init": roots[0]}))
+                               n_k=n_k_fit)
             except ValueError as exc:
                 if "acoustic resonance" not in str(exc):
                     raise
@@ -629,8 +631,6 @@ def _line_state_space(rotor, aero, fm, u_lo, u_hi, limit, mach_max, n_scan, xtol
             if lo <= k_p <= hi:
                 break
             k_c = k_p
-        roots[0] = fit.g
-        gamma_ref[0] = p.imag
         fits[u] = (float(p.real), p, fit, model)
         return fits[u][0]
 
@@ -659,10 +659,21 @@ def _line_state_space(rotor, aero, fm, u_lo, u_hi, limit, mach_max, n_scan, xtol
     a, b = float(grid[first - 1]), float(grid[first])
     u_f = brentq(growth, a, b, xtol=xtol * max(1.0, b), rtol=1e-12)
     _, p, fit, model = fits[u_f]
+    notes = ()
+    if abs(p.real) > 1e-6 * abs(p):
+        # brentq closed in on a jump, not a zero: the window of the fit moved (across a resonance, or to
+        # another pole's frequency) and the growth rate changed sign there without passing through zero
+        u_up = min(b, u_f + 10.0 * xtol * max(1.0, u_f))
+        text = (f"operating_line_flutter(method='state-space'): the growth rate of the fitted poles jumps at u_bar = "
+                f"{u_f:.6g} (Re p = {p.real:.3g} below, {growth(u_up):.3g} above) instead of passing through zero: "
+                "the fitted window moved there (next to an acoustic resonance, or to another pole's frequency), so "
+                "this point is no flutter crossing of any fitted model; use method='frequency-domain'")
+        warnings.warn(text, RuntimeWarning, stacklevel=3)
+        notes = (text,)
     from .flutter import flutter_mode
     res = flutter_mode(cascade_matrices(rotor, fit), u_f, eigenvalue=p)
     res = dataclasses.replace(res, u_bar_range=(u_lo, u_hi))
-    return _promote(res, u_f * fm, model, fm, fit=fit, fit_error=fit.max_error, line=line)
+    return _promote(res, u_f * fm, model, fm, fit=fit, fit_error=fit.max_error, line=line, notes=notes)
 
 
 # ------------------------------------------------------------------ flutter speed against Mach number
