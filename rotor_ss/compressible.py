@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from ._validate import axis_of, check_rotor, choice, integer, positive_scalar, real_array
+from ._validate import axis_of, check_rotor, choice, integer, positive_scalar, real_array, tolerance
 from ._warnings import AcousticResonanceWarning, FitRangeWarning
 from .aero.possio import check_mach
 from .flutter import FlutterResult, aerodynamic_damping, find_flutter, frequency_domain_flutter
@@ -454,7 +454,7 @@ def operating_line_flutter(rotor, aero, frequency_mach, method="frequency-domain
     mach_max = float(real_array("mach_max", mach_max, ndim=0, minimum=0.0, strict=True, maximum=0.999,
                                 allowed="a Mach number in (0, 0.999] (supersonic rows are not covered)"))
     n_scan = integer("n_scan", n_scan, minimum=2, maximum=200)
-    xtol = positive_scalar("xtol", xtol)
+    xtol = tolerance("xtol", xtol)
     u_lo = float(rng[0])
     u_sonic = mach_max / fm
     u_hi = min(float(rng[1]), u_sonic)

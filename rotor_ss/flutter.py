@@ -45,7 +45,7 @@ from ._crossings import round_off, scan_crossings, track_branches
 from ._determinant import scan_flutter, static_coefficients, static_divergence
 from ._validate import (MAX_GRID_POINTS, aero_model, axis_of, check_axis, check_coefficient_points, check_fit,
                         check_rotor, check_u_bar, check_u_bar_range, choice, complex_array, integer, k_grid,
-                        positive_scalar, real_array)
+                        positive_scalar, real_array, tolerance)
 from ._warnings import AcousticResonanceWarning
 from .model import BladeRowModel, cascade_matrices, traveling_wave_matrices
 from .multiblade import blade_operator, signed_beta, traveling_wave_angles, traveling_wave_basis, wave_direction
@@ -546,6 +546,25 @@ def _start_warning(cm, grid, scan, case=0, structure=None):
                   "u_bar_range[0] to see below", RuntimeWarning, stacklevel=3)
 
 
+#: The scan of a u_bar range is linear up to this speed (or ten times its start), logarithmic above it.
+U_BAR_LINEAR = 20.0
+
+
+def u_bar_scan(lo, hi, n_scan):
+    """The u_bar points of a StateSpace flutter scan over (lo, hi) (find_flutter, flutter_sweep, flutter_map).
+
+    It starts at lo, or at 1e-3 min(hi, 10) for lo = 0 (at u_bar = 0 an undamped rotor is neutrally stable),
+    and holds ``n_scan`` points linearly spaced up to max(U_BAR_LINEAR, 10 * start) (or hi); a wider range
+    continues with n_scan / 2 log-spaced points to hi. A linear grid over (0, 1e4) started at 10 and stepped
+    by 250: the flutter at u_bar = 2.5 lay below its first point.
+    """
+    start = lo if lo > 0 else 1e-3 * min(hi, 10.0)
+    top = max(U_BAR_LINEAR, 10.0 * start)
+    if hi <= top:
+        return np.linspace(start, hi, n_scan)
+    return np.concatenate([np.linspace(start, top, n_scan), np.geomspace(top, hi, n_scan // 2 + 1)[1:]])
+
+
 def find_flutter(rotor, fit, u_bar_range=(0.0, 10.0), n_scan=41, xtol=1e-10, warn=True):
     """Flutter or divergence point of a blade row: the lowest onset of instability (thesis Sections 3.1-3.4).
 
@@ -567,8 +586,9 @@ def find_flutter(rotor, fit, u_bar_range=(0.0, 10.0), n_scan=41, xtol=1e-10, war
         Its elastic axis is the fit's unless it gives one (then the fit is moved there).
     fit : TransientAero
     u_bar_range : (float, float)
-        Search range of u_bar. The scan starts at max(u_min, 1e-3 u_max): at
-        u_bar = 0 an undamped rotor is neutrally stable.
+        Search range of u_bar. The scan starts at u_min (or just above 0: at u_bar = 0 an
+        undamped rotor is neutrally stable), linear up to u_bar = 20, log-spaced beyond
+        (:func:`u_bar_scan`).
     n_scan : int
         Scan points (refined adaptively where needed).
     xtol : float
@@ -590,10 +610,9 @@ def find_flutter(rotor, fit, u_bar_range=(0.0, 10.0), n_scan=41, xtol=1e-10, war
     check_fit(fit)
     lo, hi = check_u_bar_range(u_bar_range)
     n_scan = integer("n_scan", n_scan, minimum=3, maximum=MAX_GRID_POINTS)
-    xtol = positive_scalar("xtol", xtol)
+    xtol = tolerance("xtol", xtol)
     cm = cascade_matrices(rotor, fit)
-    start = max(lo, 1e-3 * hi)
-    grid = np.linspace(start, hi, n_scan)
+    grid = u_bar_scan(lo, hi, n_scan)
     scan = state_space_crossings(cm, grid, xtol=xtol,
                                  eigenvalues=block_eigenvalues(cm) if rotor.is_tuned else None)
     unstable_start = bool(scan["unstable_at_start"][0].any())
@@ -868,7 +887,7 @@ def frequency_domain_flutter(rotor, aero, u_bar_range=(0.0, np.inf), k=None, xto
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
     k_grid_ = k_grid(k, aero=aero, beta=traveling_wave_angles(rotor.n_blades))
     check_coefficient_points("frequency_domain_flutter", k_grid_.size, rotor.n_blades // 2 + 1)
-    xtol = positive_scalar("xtol", xtol)
+    xtol = tolerance("xtol", xtol)
     n, d = rotor.n_blades, rotor.n_dof
     Ms, Cs, Ks = (block_diag(*X) for X in rotor.structural_matrices())
 

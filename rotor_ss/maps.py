@@ -47,10 +47,11 @@ import numpy as np
 
 from ._chunks import run_chunks
 from ._frozen import ReadOnly
-from ._validate import aero_model, check_rotor, check_u_bar_range, integer, k_grid, positive_scalar, real_array
+from ._validate import (aero_model, check_rotor, check_u_bar_range, integer, k_grid, positive_scalar, real_array,
+                        tolerance)
 from ._warnings import RotorSSWarning
 from .aero.notation import transfer_axis
-from .flutter import block_eigenvalues, flutter_mode, frequency_domain_flutter, state_space_crossings
+from .flutter import block_eigenvalues, flutter_mode, frequency_domain_flutter, state_space_crossings, u_bar_scan
 from .model import cascade_matrices
 from .multiblade import interblade_phase_angles, traveling_wave_angles
 from .rotor import Rotor
@@ -304,7 +305,7 @@ def _state_space_points(rotors, fit, spec):
     unstable_at_start).
     """
     lo, hi = spec.u_bar_range
-    grid = np.linspace(max(lo, 1e-3 * hi), hi, spec.n_scan)
+    grid = u_bar_scan(lo, hi, spec.n_scan)
     cm = cascade_matrices(rotors[0], fit)
     out = []
     for s in range(0, len(rotors), _BLOCK):
@@ -760,7 +761,7 @@ def flutter_map(rotor, grid, *, aero=None, route="state-space", fit_options=None
         u_bar_design = positive_scalar("u_bar_design", u_bar_design,
                                        allowed="finite and > 0 (design reduced velocity U / (omega_0 b))")
     n_scan = integer("n_scan", n_scan, minimum=3)
-    xtol = positive_scalar("xtol", xtol)
+    xtol = tolerance("xtol", xtol)
     if k is not None:
         k = k_grid(k, tail=False)             # each point's scan adds the low-frequency tail (its model known)
     max_geometries = integer("max_geometries", max_geometries, minimum=1)

@@ -686,3 +686,19 @@ def test_tuned_rotors_solved_by_nodal_diameter_blocks_match_the_full_state_matri
     blocks = np.sort_complex(block_eigenvalues(cm)(A))
     whole = np.sort_complex(np.linalg.eigvals(A))
     assert np.allclose(blocks, whole, atol=1e-9)
+
+
+def test_a_wide_speed_range_still_finds_the_flutter_at_low_speed():
+    """A wrong flutter speed fixed: u_bar_range (0, 1e4) scanned 41 linear points from u_bar = 10 in steps of 250,
+    and the thesis rotor (flutter at 2.478, Section 3.2) came back as divergence at 13.3; (0, 1e6) as unstable.
+    find_flutter, flutter_sweep and flutter_map now give the flutter of the default range for any u_max."""
+    rotor = rs.Rotor(9, NU, elastic_axis=0.5)
+    fit = thesis_fit()
+    want = rs.find_flutter(rotor, fit, (0.0, 10.0))
+    for u_max in (1e4, 1e6):
+        res = rs.find_flutter(rotor, fit, (0.0, u_max))
+        assert res.kind == "flutter" and res.u_bar == pytest.approx(want.u_bar, rel=1e-9)
+    sweep = rs.flutter_sweep(rotor, fit, np.ones((1, 9)), u_bar_range=(0.0, 1e4))
+    assert sweep.u_bar[0] == pytest.approx(want.u_bar, rel=1e-9)
+    with pytest.raises(ValueError, match=r"xtol must be a tolerance within"):
+        rs.frequency_domain_flutter(rotor, CASCADE, xtol=1e300)

@@ -8,8 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._frozen import ReadOnly
-from .._validate import MAX_GRID_POINTS, check_u_bar_range, integer, positive_scalar
-from ..flutter import state_space_crossings
+from .._validate import MAX_GRID_POINTS, check_u_bar_range, integer, tolerance
+from ..flutter import state_space_crossings, u_bar_scan
 from ._chunks import run_chunks
 from .model import as_model
 
@@ -103,7 +103,7 @@ def flutter_sweep(rotor, fit, frequency_ratios, u_bar_range=(0.0, 10.0), *, thro
     fit : TransientAero
     frequency_ratios : array_like (R, N)
     u_bar_range : (float, float)
-        The scan starts at max(u_min, 1e-3 u_max), as in find_flutter.
+        Scanned as in find_flutter (:func:`rotor_ss.flutter.u_bar_scan`).
     n_scan : int
     xtol : float
     executor, chunk_size, progress
@@ -117,8 +117,8 @@ def flutter_sweep(rotor, fit, frequency_ratios, u_bar_range=(0.0, 10.0), *, thro
     g = model.check_frequencies(frequency_ratios)
     lo, hi = check_u_bar_range(u_bar_range)
     n_scan = integer("n_scan", n_scan, minimum=3, maximum=MAX_GRID_POINTS)
-    xtol = positive_scalar("xtol", xtol)
-    grid = np.linspace(max(lo, 1e-3 * hi), hi, n_scan)
+    xtol = tolerance("xtol", xtol)
+    grid = u_bar_scan(lo, hi, n_scan)
     tuned = _flutter_chunk(model.tuned_frequencies[None], model, grid, xtol)
     out = run_chunks(_flutter_chunk, g, (model, grid, xtol), chunk_size, executor, progress, "flutter")
     start = out["unstable_at_start"]

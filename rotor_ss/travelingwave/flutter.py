@@ -27,8 +27,8 @@ import warnings
 
 from .._determinant import dugundji_matrix, scan_flutter, static_coefficients, static_divergence
 from .._frozen import ReadOnly
-from .._validate import (aero_model, axis_of, check_coefficient_points, check_u_bar_range, interblade_phases, k_grid,
-                         positive_scalar, real_array)
+from .._validate import (aero_model, axis_of, check_coefficient_points, check_u_bar_range, interblade_phases,
+                         k_grid, real_array, tolerance)
 from ..multiblade import traveling_wave_angles
 from ._common import aero_entries, blade_dofs, blade_structure, selection, tuned_rotor
 from .points import build_points
@@ -89,7 +89,7 @@ def traveling_wave_flutter(rotor, aero, beta=None, *, dofs=None, k=None, u_bar_r
     grid = k_grid(k, aero=aero, beta=beta)
     check_coefficient_points("traveling_wave_flutter", grid.size, beta.size)
     lo, hi = check_u_bar_range(u_bar_range, infinite_max=True)
-    xtol = positive_scalar("xtol", xtol)
+    xtol = tolerance("xtol", xtol)
     scan = scan_flutter(lambda b, kk: dugundji_matrix(aero, b, kk, axis)[..., entries, :][..., :, entries],
                         beta, grid, M, C, K, tol=xtol)
     names = tuple(rotor.dof_names[i] for i in keep)
