@@ -20,7 +20,7 @@ V / (b omega_ref) = 1 / (k lam).
 A root lam = lam_R + i lam_I with lam_I > 0 is unstable: near lam = 1 the
 imaginary part is the shortfall of damping, lam_I ~ -(zeta_S + zeta_A)
 (report 001, eq. (48)). The scan sorts the roots of each case into continuous
-branches over a grid of k (as nu = k lam over ln k, which stay finite as k -> 0:
+branches over a grid of k (as nu = k lam, which stay finite as k -> 0:
 docs/theory.md (K2)), follows every physical branch (lam_R > 0) and refines
 every sign change of its lam_I in k by a vectorized Illinois (regula falsi)
 iteration.
@@ -158,12 +158,12 @@ def _scan_flutter(aero, beta, k, M, C, K, *, grid=None, tol=1e-12):
     Mf, Cf, Kf = (x.reshape(cases, n, n) for x in (M, C, K))
     beta_of = np.tile(np.arange(n_beta), n_x)
 
-    # The kernel follows nu = k lam over x = ln k: lam grows like 1 / k as k -> 0 (the aerodynamic stiffness
-    # (2 / k^2) E dominates), nu tends to the wave's zero-frequency limit sqrt(eig(K^-1 2 E(0+))), so the
-    # branches stay sorted down the low-frequency tail; the growth rate Im nu, the validity Re nu > 0 and the
-    # speed u = 1 / Re nu are those of lam, and a tolerance on ln k is one relative to k.
-    def full(xq, case):
-        kq = np.exp(xq)
+    # The kernel follows nu = k lam (= 1 / u_bar + i growth): lam grows like 1 / k as k -> 0 where the
+    # aerodynamic stiffness (2 / k^2) E dominates, and nu tends to the wave's zero-frequency limit
+    # sqrt(eig(K^-1 2 E(0+))); the roots of a degree of freedom the stiffness does not reach (bending) keep lam
+    # finite, nu ~ k. Both are close to linear in k, so the branches stay sorted down the low-frequency tail.
+    # The growth rate Im nu, the validity Re nu > 0 and the speed u = 1 / Re nu are those of lam.
+    def full(kq, case):
         lam_q, q_q = quadratic_roots(Mf[case], Cf[case], Kf[case], aero(beta[beta_of[case]], kq))
         return kq[:, None] * lam_q, q_q
 
@@ -181,9 +181,8 @@ def _scan_flutter(aero, beta, k, M, C, K, *, grid=None, tol=1e-12):
             return 1.0 / v.real
 
     nu = (k[:, None] * lam).reshape(cases, k.size, 2 * n)
-    scan = scan_crossings(np.log(k), nu, evaluate, growth, valid=valid, speed=speed,
+    scan = scan_crossings(k, nu, evaluate, growth, valid=valid, speed=speed,
                           lowest_speed_at="last", xtol=tol, vectors=full)
-    scan["crossings"]["x"] = np.exp(scan["crossings"]["x"])
     scan["crossings"]["value"] = scan["crossings"]["value"] / scan["crossings"]["x"]
     scan["branches"] = scan["branches"] / k[:, None]
     cr = scan["crossings"]
