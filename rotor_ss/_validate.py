@@ -387,8 +387,8 @@ MAX_GRID_POINTS = 100_000
 #: Every k scan reaches down to K_FLOOR on a sparse logarithmic tail below its grid (TAIL_PER_DECADE points per
 #: decade): a wave whose steady loads are out of phase with its motion (A(0+, beta) complex) can flutter at a
 #: frequency far below any grid a user has in mind, next to its zero-frequency limit (docs/theory.md (K2)).
-K_FLOOR = 1e-9
-TAIL_PER_DECADE = 3
+K_FLOOR = 1e-8
+TAIL_PER_DECADE = 2
 
 
 def low_frequency_tail(k_min, aero=None):

@@ -871,7 +871,7 @@ def frequency_domain_flutter(rotor, aero, u_bar_range=(0.0, np.inf), k=None, xto
     k : array_like, optional
         Increasing grid of reduced frequencies > 0 (default 100 points log-spaced over 0.02..3,
         as the traveling-wave analyses). Below its lowest point the scan continues on a sparse
-        logarithmic tail down to k = 1e-9 (low-frequency flutter, docs/theory.md (K2)).
+        logarithmic tail down to k = 1e-8 (low-frequency flutter, docs/theory.md (K2)).
     xtol : float
         Relative tolerance on k.
 

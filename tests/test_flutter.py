@@ -565,7 +565,7 @@ def test_low_frequency_flutter_far_below_the_default_grid_is_found(gap_chord, st
     at a reduced frequency below the default grid's lowest (0.02), next to its zero-frequency limit: k = 0.0143 at
     s/c = 5, and k = 7.3e-4 at s/c = 1.82, stagger 1.2 deg. The scans stopped at k = 0.02 and reported the in-phase
     wave's divergence, 3 % and 46 % too high. The exact routes (blade space and per wave) now follow every wave down
-    to k = 1e-9 and equal the wave-by-wave oracle (Im A_D = 0, thesis (B4), (B8)) to 1e-8; the StateSpace route,
+    to k = 1e-8 and equal the wave-by-wave oracle (Im A_D = 0, thesis (B4), (B8)) to 1e-8; the StateSpace route,
     which never had a grid, agrees to its fit's 0.5 %; so does the exact flutter map."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", rs.UnitWarning)               # 1.2 deg is meant: it looks like radians

@@ -67,7 +67,7 @@ def traveling_wave_flutter(rotor, aero, beta=None, *, dofs=None, k=None, u_bar_r
         the rotor's.
     k : array_like, optional
         Increasing reduced-frequency grid > 0 (default 100 points log-spaced over 0.02..3); below its
-        lowest point the scan continues on a sparse logarithmic tail down to k = 1e-9 (docs/theory.md (K2)).
+        lowest point the scan continues on a sparse logarithmic tail down to k = 1e-8 (docs/theory.md (K2)).
     u_bar_range : (float, float)
         Keep the crossings within this range (u_max may be inf).
     xtol : float
