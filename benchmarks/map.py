@@ -15,7 +15,10 @@ transient fit, u_bar in 0..10.
 * Map C, structure: inertia ratio 40..200 x frequency ratio 0.8..1.2 (20 x 20) on the thesis's cascade: the map
   solves one cascade and one fit for 400 points; the loop makes 400 of each.
   For B and C the loop's time is measured on a sample of its points (every 10th) and scaled to 400: their points
-  cost the same, one cascade, fit and flutter search each.
+  cost the same, one cascade, fit and flutter search each. Since the cascade keeps its solutions for every
+  cascade of the same geometry (0732f16), the loop's repeated geometries of B and C are solved once as well:
+  the loop then pays for the fits and searches, and the two speedups measured before read lower (not yet
+  measured again).
 
 ``max_rel_diff`` is the largest relative difference of u_bar between the loop and the map over map A (and B's and
 C's sampled points): the same fit and the same solver, so it should be round-off. BLAS is pinned to one thread
