@@ -44,8 +44,8 @@ from scipy.linalg import block_diag
 from ._crossings import round_off, scan_crossings, track_branches
 from ._determinant import scan_flutter, static_coefficients, static_divergence
 from ._validate import (MAX_GRID_POINTS, aero_model, axis_of, check_axis, check_coefficient_points, check_fit,
-                        check_rotor, check_u_bar, check_u_bar_range, choice, complex_array, integer, k_grid,
-                        positive_scalar, real_array, tolerance)
+                        check_rotor, check_u_bar, check_u_bar_range, choice, complex_array, flag, integer,
+                        k_grid, positive_scalar, real_array, tolerance)
 from ._warnings import AcousticResonanceWarning
 from .model import BladeRowModel, cascade_matrices, traveling_wave_matrices
 from .multiblade import blade_operator, signed_beta, traveling_wave_angles, traveling_wave_basis, wave_direction
@@ -421,6 +421,7 @@ def stability_locus(rotor, fit, u_bar_values, include_lags=True, name=None):
     """
     check_rotor(rotor)
     check_fit(fit)
+    include_lags = flag("include_lags", include_lags)
     u = check_u_bar(u_bar_values)
     if u.ndim != 1 or u.size < 1:
         raise ValueError(f"u_bar_values must be a 1-d array of reduced velocities; got shape {u.shape}")
@@ -611,6 +612,7 @@ def find_flutter(rotor, fit, u_bar_range=(0.0, 10.0), n_scan=41, xtol=1e-10, war
     lo, hi = check_u_bar_range(u_bar_range)
     n_scan = integer("n_scan", n_scan, minimum=3, maximum=MAX_GRID_POINTS)
     xtol = tolerance("xtol", xtol)
+    warn = flag("warn", warn)
     cm = cascade_matrices(rotor, fit)
     grid = u_bar_scan(lo, hi, n_scan)
     scan = state_space_crossings(cm, grid, xtol=xtol,

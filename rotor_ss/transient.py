@@ -28,7 +28,8 @@ import numpy as np
 
 from . import _fitting
 from ._frozen import freeze
-from ._validate import WorkLimitError, check_axis, choice, integer, nonnegative_scalar, positive_scalar, real_array
+from ._validate import (WorkLimitError, check_axis, choice, flag, integer, nonnegative_scalar, positive_scalar,
+                        real_array)
 from ._warnings import AcousticResonanceWarning, FitRangeWarning
 from .aero.notation import transfer_axis
 from .multiblade import fold_beta, phase_angles, wrap_beta
@@ -417,6 +418,11 @@ _OPTIONS = {"least-squares": ("lags", "k_max", "k", "k_min", "n_k", "weights", "
             "rational": ("C", "k_range")}
 
 
+#: Smallest top of a fitted grid: below it the grid holds no frequency a lag root could be fitted to (the
+#: normal equations underflow; k_max = 1e-300 raised numpy's LinAlgError).
+K_MAX_FLOOR = 1e-8
+
+
 def _k_grid(options, k_max_default=1.0):
     """The reduced-frequency grid of the least-squares fit from k, or k_min, k_max, n_k."""
     k = options.pop("k", None)
@@ -429,11 +435,13 @@ def _k_grid(options, k_max_default=1.0):
         k = real_array("k", k, minimum=0.0, ndim=1,
                        allowed="a 1-d grid of finite reduced frequencies >= 0")
         k = np.unique(k)
-        if k.size < 2 or k[-1] <= 0:
-            raise ValueError(f"k must hold at least two distinct reduced frequencies with k_max > 0; got {k!r}")
+        if k.size < 2 or k[-1] < K_MAX_FLOOR:
+            raise ValueError(f"k must hold at least two distinct reduced frequencies, the largest >= {K_MAX_FLOOR:g}; "
+                             f"got {k!r}")
         return k
     k_min = 0.0 if k_min is None else nonnegative_scalar("k_min", k_min)
-    k_max = k_max_default if k_max is None else positive_scalar("k_max", k_max)
+    k_max = k_max_default if k_max is None else float(real_array(
+        "k_max", k_max, minimum=K_MAX_FLOOR, ndim=0, allowed=f"finite and >= {K_MAX_FLOOR:g} (top of the fitted grid)"))
     if k_max <= k_min:
         raise ValueError(f"k_max must exceed k_min = {k_min:g}; got k_max = {k_max:g}")
     n_k = 41 if n_k is None else integer("n_k", n_k, minimum=2)
@@ -476,8 +484,8 @@ def _fit_least_squares(aeros, beta, axis, options, caught=None):
     lags = integer("lags", options.pop("lags", 3), minimum=1, maximum=6)
     k = _k_grid(options)
     weights = _weights(options.pop("weights", None), k.size)
-    static = bool(options.pop("exact_static", True))
-    tilde_mass = bool(options.pop("tilde_mass", True))
+    static = flag("exact_static", options.pop("exact_static", True))
+    tilde_mass = flag("tilde_mass", options.pop("tilde_mass", True))
     k_max = float(k[-1])
     g_bounds = options.pop("g_bounds", None)
     if g_bounds is None:
@@ -876,7 +884,7 @@ def _fit_three_point(aero, beta, axis, options):
     g0_from = choice("g0_from", options.pop("g0_from", "mean"), ("mean", "A", "B", "C", "D"))
     g0_max = options.pop("g0_max", None)
     g0_max = k2 if g0_max is None else positive_scalar("g0_max", g0_max)
-    tilde_mass = bool(options.pop("tilde_mass", False))
+    tilde_mass = flag("tilde_mass", options.pop("tilde_mass", False))
     b2_from = choice("b2_from", options.pop("b2_from", "A7"), ("A7", "A13"))
     k_check = options.pop("k_check", None)
     k_check = (np.linspace(0.0, k2, 41) if k_check is None else

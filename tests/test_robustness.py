@@ -325,3 +325,34 @@ def test_property_tables_mistuning_and_flutter_give_a_finite_result_or_a_named_e
     assert np.all(np.isfinite(fit.B0)) and np.all(np.isfinite(freq))
     assert result.kind in ("flutter", "divergence", "stable", "unstable")
     assert result.kind not in ("flutter", "divergence") or np.isfinite(result.u_bar)
+
+
+def test_yes_no_options_take_only_booleans(cascade45):
+    """A string is no yes/no answer: exact_static="no" acted as True (a non-empty string is truthy), and so did
+    tilde_mass, periodic, keep_mean, warn and include_lags. Each now refuses it, naming the option."""
+    beta = rs.interblade_phase_angles(9)
+    fit = rs.fit_transient(cascade45, beta, axis=0.5, method="three-point")
+    k = np.linspace(0.0, 1.0, 5)
+    A = cascade45.coefficients(k[:, None], beta[None, :], axis=0.5)
+    calls = {
+        "exact_static": lambda: rs.fit_transient(cascade45, beta, axis=0.5, exact_static="no"),
+        "tilde_mass": lambda: rs.fit_transient(cascade45, beta, axis=0.5, method="three-point", tilde_mass="no"),
+        "periodic": lambda: rs.TabulatedAero(k, beta, A, axis=0.5, periodic="no"),
+        "keep_mean": lambda: rs.mistuning_samples(9, 0.01, 3, keep_mean="no"),
+        "warn": lambda: rs.find_flutter(rs.Rotor(9, 86.2, elastic_axis=0.5), fit, warn="no"),
+        "include_lags": lambda: rs.stability_locus(rs.Rotor(9, 86.2, elastic_axis=0.5), fit, [1.0], include_lags="no"),
+    }
+    for name, call in calls.items():
+        with pytest.raises(TypeError, match=rf"{name} must be True or False; got 'no'"):
+            call()
+
+
+def test_a_fit_grid_up_to_almost_nothing_is_refused(cascade45):
+    """fit_transient(k_max=1e-300) raised numpy's LinAlgError (the normal equations underflow); a grid must reach
+    k = 1e-8 at least, and the refusal names k_max (k_max = 1e-8 itself fits)."""
+    beta = rs.interblade_phase_angles(9)
+    with pytest.raises(ValueError, match=r"k_max must be finite and >= 1e-08 .*got 1e-300"):
+        rs.fit_transient(cascade45, beta, axis=0.5, k_max=1e-300)
+    with pytest.raises(ValueError, match=r"the largest >= 1e-08"):
+        rs.fit_transient(cascade45, beta, axis=0.5, k=[0.0, 1e-300])
+    assert np.isfinite(rs.fit_transient(cascade45, beta, axis=0.5, k_max=1e-8).max_error)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.interpolate import RegularGridInterpolator
 
-from .._validate import choice, real_array
+from .._validate import choice, flag, real_array
 from .base import check_axis, prepare_arguments, transfer_gust_axis
 from .notation import transfer_axis
 
@@ -87,7 +87,7 @@ class TabulatedAero:
             if not np.all(np.isfinite(G)):
                 raise ValueError("G must be finite; the gust table holds NaN or infinite entries")
         self.gust_axis = self.axis if gust_axis is None else check_axis(gust_axis)
-        if periodic:
+        if flag("periodic", periodic):
             beta = np.append(beta, beta[0] + TWO_PI)
             A = np.concatenate([A, A[:, :1]], axis=1)
             if G is not None:

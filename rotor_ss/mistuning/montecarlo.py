@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._frozen import ReadOnly
-from .._validate import check_work, choice, integer, real_array
+from .._validate import check_work, choice, flag, integer, real_array
 from .bounds import DampingRegime, whitehead_bound
 from .flutter import flutter_sweep
 from .forced import forced_response_sweep
@@ -46,6 +46,7 @@ def mistuning_samples(n_blades, std, n_samples, seed=None, distribution="normal"
                advice="draw fewer samples at once (rows do not depend on n_samples: a larger run extends a smaller one)")
     std = float(real_array("std", std, minimum=0.0, ndim=0, allowed="finite and >= 0 (standard deviation)"))
     choice("distribution", distribution, ("normal", "uniform"))
+    keep_mean = flag("keep_mean", keep_mean)
     rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
     if distribution == "normal":
         delta = rng.normal(0.0, std, (m, n))
