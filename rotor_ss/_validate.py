@@ -427,8 +427,9 @@ def k_grid(k, name="k", aero=None, beta=None, tail=True):
         else:
             k = DEFAULT_K.copy()
     else:
-        k = real_array(name, k, minimum=0.0, strict=True, ndim=1,
-                       allowed="a 1-d grid of finite reduced frequencies omega b / V > 0")
+        k = real_array(name, k, minimum=K_FLOOR, ndim=1,
+                       allowed=f"a 1-d grid of finite reduced frequencies omega b / V >= {K_FLOOR:g} (the scans "
+                               "reach down to it anyway)")
         k = np.unique(k)
         if k.size > MAX_GRID_POINTS:
             raise WorkLimitError(f"{name} holds {k.size} reduced frequencies, more than {MAX_GRID_POINTS} (each is "

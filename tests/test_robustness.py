@@ -356,3 +356,11 @@ def test_a_fit_grid_up_to_almost_nothing_is_refused(cascade45):
     with pytest.raises(ValueError, match=r"the largest >= 1e-08"):
         rs.fit_transient(cascade45, beta, axis=0.5, k=[0.0, 1e-300])
     assert np.isfinite(rs.fit_transient(cascade45, beta, axis=0.5, k_max=1e-8).max_error)
+
+
+def test_a_k_scan_grid_below_the_floor_is_refused(cascade45):
+    """k = geomspace(1e-300, 1, 20) raised numpy's LinAlgError (inf in the determinant, (2 / k^2) E); the scans
+    reach down to k = 1e-8 themselves (docs/theory.md (K2)), and a grid below it is refused, naming k."""
+    rotor = rs.Rotor(9, NU, elastic_axis=0.5)
+    with pytest.raises(ValueError, match=r"k must be a 1-d grid of finite reduced frequencies omega b / V >= 1e-08"):
+        rs.frequency_domain_flutter(rotor, cascade45, k=np.geomspace(1e-300, 1.0, 20))
