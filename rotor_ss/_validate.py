@@ -49,6 +49,7 @@ __all__ = [
     "axis_of",
     "check_u_bar_range",
     "check_omega_0",
+    "frequency_grid",
     "check_rotor",
     "check_fit",
 ]
@@ -472,6 +473,21 @@ def check_u_bar(value, name="u_bar"):
     return real_array(name, value, minimum=0.0, maximum=MAX_U_BAR,
                       allowed=f"finite, >= 0 and <= {MAX_U_BAR:g} (reduced velocity U / (omega_0 b), of order "
                               "1-100 for blade rows)")
+
+
+def frequency_grid(omega, name="omega", allowed="finite and >= 0 (forcing frequencies omega / omega_0)", positive=False):
+    """A strictly increasing 1-d grid of forcing frequencies >= 0 with at least one point (a frequency response
+    whose peaks are read between neighbours; ``positive``: > 0): an unsorted grid is refused, not sorted, so that
+    the result's rows stay in the order the caller gave."""
+    w = np.atleast_1d(real_array(name, omega, minimum=0.0, strict=positive, ndim=(0, 1), allowed=allowed))
+    if w.size == 0:
+        raise ValueError(f"{name} must hold at least one forcing frequency; got an empty array")
+    bad = np.flatnonzero(np.diff(w) <= 0)
+    if bad.size:
+        raise ValueError(f"{name} must be a strictly increasing frequency grid (the peaks are found between "
+                         f"neighbours); {name}[{bad[0] + 1}] = {w[bad[0] + 1]:g} does not exceed {name}[{bad[0]}] = "
+                         f"{w[bad[0]]:g}: give numpy.unique({name})")
+    return w
 
 
 def check_omega_0(omega_0):

@@ -64,8 +64,8 @@ import numpy as np
 from scipy import optimize, signal
 
 from ._crossings import round_off
-from ._validate import (check_fit, check_rotor, check_timepts, check_u_bar, check_work, choice, complex_scalar, integer,
-                        positive_scalar, real_array)
+from ._validate import (check_fit, check_rotor, check_timepts, check_u_bar, check_work, choice, complex_scalar,
+                        frequency_grid, integer, positive_scalar, real_array)
 from .model import cascade_matrices, cascade_ss, default_name
 from .multiblade import aliased_nodal_diameter, engine_order_matrix, traveling_wave_basis
 from .rotor import Rotor
@@ -95,18 +95,13 @@ TWO_PI = 2.0 * np.pi
 # -------------------------------------------------------------------- validation
 def _check_omega(omega, grid=False):
     """Excitation frequencies >= 0; a ``grid`` (of a frequency response, whose peaks and half-power points are
-    read between neighbours) must be strictly increasing: an unsorted grid is refused, not sorted, so that the
-    result's rows stay in the order the caller gave."""
-    w = real_array("omega", omega, minimum=0.0, ndim=(0, 1),
-                   allowed="finite and >= 0 (excitation frequencies n Omega / omega_0, or rad/s with omega_0)")
-    w = np.atleast_1d(w)
+    read between neighbours) must be strictly increasing (:func:`rotor_ss._validate.frequency_grid`)."""
+    allowed = "finite and >= 0 (excitation frequencies n Omega / omega_0, or rad/s with omega_0)"
+    if grid:
+        return frequency_grid(omega, allowed=allowed)
+    w = np.atleast_1d(real_array("omega", omega, minimum=0.0, ndim=(0, 1), allowed=allowed))
     if w.size == 0:
         raise ValueError("omega must hold at least one excitation frequency")
-    bad = np.flatnonzero(np.diff(w) <= 0)
-    if grid and bad.size:
-        raise ValueError(f"omega must be a strictly increasing frequency grid (the peaks and half-power points are "
-                         f"found between neighbours); omega[{bad[0] + 1}] = {w[bad[0] + 1]:g} does not exceed "
-                         f"omega[{bad[0]}] = {w[bad[0]]:g}: give numpy.unique(omega)")
     return w
 
 

@@ -364,3 +364,17 @@ def test_a_k_scan_grid_below_the_floor_is_refused(cascade45):
     rotor = rs.Rotor(9, NU, elastic_axis=0.5)
     with pytest.raises(ValueError, match=r"k must be a 1-d grid of finite reduced frequencies omega b / V >= 1e-08"):
         rs.frequency_domain_flutter(rotor, cascade45, k=np.geomspace(1e-300, 1.0, 20))
+
+
+def test_forcing_frequency_grids_of_the_mistuning_analyses_are_checked():
+    """omega=[] gave numpy's 'argmax of an empty sequence' (monte_carlo_forced_response) and 'zero-size array'
+    (martel_bound), and a decreasing grid was taken as it was; like engine_order_response, they now ask for a
+    strictly increasing, non-empty grid, naming omega."""
+    rotor = rs.Rotor(9, NU, elastic_axis=0.5)
+    fit = FIT_11
+    for call in (lambda w: rs.monte_carlo_forced_response(rotor, fit, 2.0, 1, 0.05, n_samples=2, omega=w),
+                 lambda w: rs.martel_bound(rotor, fit, 2.0, 1, omega=w)):
+        with pytest.raises(ValueError, match="omega must hold at least one forcing frequency"):
+            call([])
+        with pytest.raises(ValueError, match=r"omega must be a strictly increasing frequency grid"):
+            call([1.0, 0.9, 1.1])

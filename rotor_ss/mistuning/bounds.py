@@ -8,8 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._frozen import ReadOnly
-from .._validate import check_u_bar, integer, nonnegative_scalar
-from .._validate import real_array
+from .._validate import check_u_bar, frequency_grid, integer, nonnegative_scalar
 from ..multiblade import traveling_wave_basis
 from .model import as_model
 
@@ -318,7 +317,7 @@ def martel_bound(rotor, fit, u_bar, engine_order, *, through="inertia", omega=No
         width = 4.0 * max(regime.decay_rate[m], 1e-4)
         w = np.linspace(max(w_m * (1 - d) - width, 1e-3), w_m * (1 + d) + width, integer("n_omega", n_omega, minimum=3))
     else:
-        w = real_array("omega", omega, ndim=1, minimum=0.0, strict=True, allowed="finite frequencies > 0")
+        w = frequency_grid(omega, allowed="finite frequencies > 0 (omega / omega_0)", positive=True)
     grid = np.concatenate([[w_m], w])
     g0 = np.repeat(model.tuned_frequencies[None], grid.size, axis=0)
     z = np.empty((n, grid.size), dtype=complex)

@@ -9,7 +9,7 @@ import numpy as np
 
 from .._crossings import round_off
 from .._frozen import ReadOnly
-from .._validate import check_u_bar, integer, real_array
+from .._validate import check_u_bar, frequency_grid, integer
 from ._chunks import run_chunks
 from ._kernels import golden_maximum
 from .bounds import DampingRegime, regime_of
@@ -194,7 +194,7 @@ def forced_response_sweep(rotor, fit, u_bar, engine_order, frequency_ratios, ome
     if omega is None:
         w = default_omega(model, regime, g, integer("n_omega", n_omega, minimum=3))
     else:
-        w = real_array("omega", omega, ndim=1, minimum=0.0, allowed="finite and >= 0 (omega / omega_0)")
+        w = frequency_grid(omega)
     tuned, tuned_w = tuned_peak(model, u, n, w, regime)
     out = run_chunks(forced_chunk, g, (model, u, n, w, bool(refine)), chunk_size, executor, progress,
                       "forced response")

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._frozen import ReadOnly
-from .._validate import check_u_bar, integer, positive_scalar, real_array
+from .._validate import check_u_bar, frequency_grid, integer, positive_scalar
 from .bounds import DampingRegime, regime_of, whitehead_bound
 from .forced import default_omega, forced_chunk, tuned_peak
 from .model import as_model
@@ -105,7 +105,7 @@ def worst_case_mistuning(rotor, fit, u_bar, engine_order, max_deviation, *, n_st
     g0 = model.tuned_frequencies
     regime = regime_of(model, u, n)
     w = default_omega(model, regime, g0 * np.array([[1 - delta], [1 + delta]]), n_omega) if omega is None \
-        else real_array("omega", omega, ndim=1, minimum=0.0)
+        else frequency_grid(omega)
     tuned, _ = tuned_peak(model, u, n, w, regime)
     rng = np.random.default_rng(seed)
     half = n_screen // 2
