@@ -167,16 +167,16 @@ def _scan_flutter(aero, beta, k, M, C, K, *, grid=None, tol=1e-12):
         lam_q, q_q = quadratic_roots(Mf[case], Cf[case], Kf[case], aero(beta[beta_of[case]], kq))
         return kq[:, None] * lam_q, q_q
 
-    def evaluate(xq, case):
-        return full(xq, case)[0]
+    def evaluate(kq, case):
+        return full(kq, case)[0]
 
-    def growth(v, xq):
+    def growth(v, kq):
         return v.imag
 
-    def valid(v, xq):
+    def valid(v, kq):
         return v.real > 0
 
-    def speed(v, xq):
+    def speed(v, kq):
         with np.errstate(divide="ignore", invalid="ignore"):
             return 1.0 / v.real
 

@@ -475,7 +475,8 @@ def check_u_bar(value, name="u_bar"):
                               "1-100 for blade rows)")
 
 
-def frequency_grid(omega, name="omega", allowed="finite and >= 0 (forcing frequencies omega / omega_0)", positive=False):
+def frequency_grid(omega, name="omega", allowed="finite and >= 0 (forcing frequencies omega / omega_0)",
+                   positive=False):
     """A strictly increasing 1-d grid of forcing frequencies >= 0 with at least one point (a frequency response
     whose peaks are read between neighbours; ``positive``: > 0): an unsorted grid is refused, not sorted, so that
     the result's rows stay in the order the caller gave."""

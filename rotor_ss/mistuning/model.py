@@ -138,7 +138,8 @@ class MistuningModel:
         if g.shape[1] != self.n_blades:
             raise ValueError(f"frequency_ratios must have one column per blade, shape (n_rotors, "
                              f"{self.n_blades}); got shape {g.shape}")
-        self._check_work(g.shape[0])
+        if len(shape) != 2:                  # a single row (checked above otherwise)
+            self._check_work(g.shape[0])
         return g
 
     def _check_work(self, n_rotors):
